@@ -45,7 +45,7 @@ std::vector<PlacedSensor> buildSensors(const CaseConfig& cfg,
 }
 
 BodyOutputs::BodyOutputs(const CaseConfig& cfg, const std::string& out_dir,
-                         const std::vector<coupling::CoupledBody>& bodies)
+                         const std::vector<coupling::CoupledBody>& bodies, CsvWriter::Mode mode)
     : cfg_(cfg), out_dir_(out_dir), sensors_(buildSensors(cfg, bodies)) {
   namespace fs = std::filesystem;
   if (!bodies.empty()) {
@@ -57,15 +57,21 @@ BodyOutputs::BodyOutputs(const CaseConfig& cfg, const std::string& out_dir,
       for (const char* c : cols)
         header.push_back(bodies.size() == 1 ? c : b.name + "." + c);
     }
-    bodies_csv_ = std::make_unique<CsvWriter>((fs::path(out_dir) / "bodies.csv").string(), header);
+    bodies_csv_ =
+        std::make_unique<CsvWriter>((fs::path(out_dir) / "bodies.csv").string(), header, mode);
   }
   if (!sensors_.empty()) {
     std::vector<std::string> header{"t"};
     for (const auto& s : sensors_)
       header.push_back(s.name);
     sensors_csv_ =
-        std::make_unique<CsvWriter>((fs::path(out_dir) / "sensors.csv").string(), header);
+        std::make_unique<CsvWriter>((fs::path(out_dir) / "sensors.csv").string(), header, mode);
   }
+}
+
+void BodyOutputs::dropRowsAfter(double t) {
+  if (bodies_csv_) bodies_csv_->dropRowsAfter(t);
+  if (sensors_csv_) sensors_csv_->dropRowsAfter(t);
 }
 
 void BodyOutputs::write(double t, coupling::CoupledSystem& system) {

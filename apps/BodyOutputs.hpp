@@ -30,7 +30,10 @@ class BodyOutputs {
  public:
   /// Opens the files (only those the case needs).
   BodyOutputs(const CaseConfig& cfg, const std::string& out_dir,
-              const std::vector<coupling::CoupledBody>& bodies);
+              const std::vector<coupling::CoupledBody>& bodies,
+              CsvWriter::Mode mode = CsvWriter::Mode::Truncate);
+  /// Drops the rows later than t (a resumed run restarting from a checkpoint at t).
+  void dropRowsAfter(double t);
   /// Appends one row to each time series at time t.
   void write(double t, coupling::CoupledSystem& system);
   /// Writes the pressure profile along every body at time t into profiles/.

@@ -59,6 +59,7 @@ struct PhysicsConfig {
   DensityDiffusion density_diffusion = DensityDiffusion::None;  ///< δ-SPH variant
   double delta = 0.1;  ///< δ coefficient of the density diffusion [-]
   GhostPressureRule ghost_pressure = GhostPressureRule::Copy;  ///< ghost pressure rule
+  bool hull_push_out = true;  ///< put particles that crossed into a hull back out
 };
 
 /// Tank wall shape (`[tank]`).
@@ -106,8 +107,10 @@ struct OutputConfig {
   double fields_every_s = 0.05;    ///< snapshot interval of fields.h5 [s] (0: first and last only)
   double progress_every_s = 10.0;  ///< wall seconds between plain progress lines (non-terminal) [s]
   double bodies_every_s = 0.0;  ///< interval of bodies.csv and sensors.csv rows [s] (0: every step)
-  std::vector<double> profile_times_s;  ///< instants of the hull pressure profiles [s]
-  int profile_points = 200;             ///< sensor positions per profile along the hull [-]
+  std::vector<double> profile_times_s;     ///< instants of the hull pressure profiles [s]
+  int profile_points = 200;                ///< sensor positions per profile along the hull [-]
+  double checkpoint_every_s = 0.0;         ///< simulated time between checkpoints [s] (0: none)
+  double checkpoint_every_wall_s = 600.0;  ///< wall time between checkpoints [s] (0: none)
 };
 
 /// Hull shape of a body (`body.hull.shape`).
@@ -181,7 +184,14 @@ struct SensorConfig {
 
 /// `[run]`: execution.
 struct RunConfig {
-  int threads = 0;  ///< OpenMP threads (0: all cores)
+  int threads = 0;                 ///< OpenMP threads (0: all cores)
+  double density_min_ratio = 0.5;  ///< a run fails when some ρ/ρ0 falls below this [-]
+  double density_max_ratio = 1.5;  ///< a run fails when some ρ/ρ0 rises above this [-]
+  double mach_limit = 0.1;         ///< bulk Mach number of weak compressibility [-]
+  int mach_limit_steps = 200;      ///< a run fails after this many steps in a row above it
+  /// A run fails when a fluid particle gets deeper inside a hull than this many of its h
+  /// (0: never) [-].
+  double hull_penetration_limit_over_h = 1.0;
 };
 
 /// The whole case.

@@ -14,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "apps/CaseOverrides.hpp"
+#include "apps/CaseValidation.hpp"
 #include "apps/CaseWriter.hpp"
 #include "apps/TableReader.hpp"
 
@@ -104,6 +105,7 @@ PhysicsConfig readPhysics(TableReader reader) {
   readNonNegative(reader, "delta", physics.delta);
   reader.readEnum("ghost_pressure", physics.ghost_pressure, ghostPressureRuleFromString,
                   ghostPressureRuleNames());
+  reader.read("hull_push_out", physics.hull_push_out);
   reader.finish();
   return physics;
 }
@@ -169,6 +171,8 @@ OutputConfig readOutput(TableReader reader) {
   readNonNegative(reader, "fields_every_s", output.fields_every_s);
   readNonNegative(reader, "progress_every_s", output.progress_every_s);
   readNonNegative(reader, "bodies_every_s", output.bodies_every_s);
+  readNonNegative(reader, "checkpoint_every_s", output.checkpoint_every_s);
+  readNonNegative(reader, "checkpoint_every_wall_s", output.checkpoint_every_wall_s);
   if (reader.read("profile_times_s", output.profile_times_s)) {
     const auto& times = output.profile_times_s;
     const bool non_negative =
@@ -189,6 +193,13 @@ OutputConfig readOutput(TableReader reader) {
 RunConfig readRun(TableReader reader) {
   RunConfig run;
   readNonNegative(reader, "threads", run.threads);
+  readPositive(reader, "density_min_ratio", run.density_min_ratio);
+  readPositive(reader, "density_max_ratio", run.density_max_ratio);
+  reader.expect(run.density_min_ratio < 1.0, "density_min_ratio", "a number in (0, 1)");
+  reader.expect(run.density_max_ratio > 1.0, "density_max_ratio", "a number > 1");
+  readPositive(reader, "mach_limit", run.mach_limit);
+  readPositive(reader, "mach_limit_steps", run.mach_limit_steps);
+  readNonNegative(reader, "hull_penetration_limit_over_h", run.hull_penetration_limit_over_h);
   reader.finish();
   return run;
 }
@@ -391,7 +402,7 @@ CaseConfig readCase(const toml::table& table, const CaseSources& sources) {
   config.neighbours = readNeighbours(root.table("neighbours"));
   config.output = readOutput(root.table("output"));
   config.run = readRun(root.table("run"));
-  const std::vector<TableReader> bodies = root.tableArray("body");
+  std::vector<TableReader> bodies = root.tableArray("body");
   for (std::size_t i = 0; i < bodies.size(); ++i)
     config.bodies.push_back(readBody(bodies[i], i, sources.file));
   const std::vector<TableReader> sensors = root.tableArray("sensor");
@@ -402,6 +413,7 @@ CaseConfig readCase(const toml::table& table, const CaseSources& sources) {
   checkUniqueNames(config.bodies, bodies, "body");
   checkUniqueNames(config.sensors, sensors, "sensor");
   resolveSensorBodies(config.sensors, config.bodies, sensors);
+  validateCaseGeometry(config, bodies, sensors);
   return config;
 }
 

@@ -67,6 +67,7 @@ void writePhysics(std::ostream& out, const PhysicsConfig& physics) {
   writeString(out, "density_diffusion", toString(physics.density_diffusion));
   writeNumber(out, "delta", physics.delta);
   writeString(out, "ghost_pressure", toString(physics.ghost_pressure));
+  writeBool(out, "hull_push_out", physics.hull_push_out);
 }
 
 void writeTank(std::ostream& out, const TankConfig& tank) {
@@ -105,8 +106,15 @@ void writeTimeNeighboursOutputRun(std::ostream& out, const CaseConfig& config) {
   writeNumber(out, "bodies_every_s", config.output.bodies_every_s);
   writeNumbers(out, "profile_times_s", config.output.profile_times_s);
   writeInteger(out, "profile_points", config.output.profile_points);
+  writeNumber(out, "checkpoint_every_s", config.output.checkpoint_every_s);
+  writeNumber(out, "checkpoint_every_wall_s", config.output.checkpoint_every_wall_s);
   out << "\n[run]\n";
   writeInteger(out, "threads", config.run.threads);
+  writeNumber(out, "density_min_ratio", config.run.density_min_ratio);
+  writeNumber(out, "density_max_ratio", config.run.density_max_ratio);
+  writeNumber(out, "mach_limit", config.run.mach_limit);
+  writeInteger(out, "mach_limit_steps", config.run.mach_limit_steps);
+  writeNumber(out, "hull_penetration_limit_over_h", config.run.hull_penetration_limit_over_h);
 }
 
 void writeHull(std::ostream& out, const HullConfig& hull) {

@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -116,6 +117,24 @@ void CsvWriter::openForAppend() {
     std::filesystem::resize_file(path_, last_eol + 1, error);
     if (error) throw std::runtime_error("cannot truncate " + path_ + ": " + error.message());
   }
+  file_ = openOrThrow(path_, "ab");
+}
+
+void CsvWriter::dropRowsAfter(double t) {
+  std::fclose(file_);
+  file_ = nullptr;
+  const std::string text = readAll(path_);
+  std::size_t keep = text.find('\n');
+  keep = keep == std::string::npos ? text.size() : keep + 1;  // the header stays
+  while (keep < text.size()) {
+    const std::size_t eol = text.find('\n', keep);
+    const double row_t = std::strtod(text.c_str() + keep, nullptr);
+    if (row_t > t || eol == std::string::npos) break;
+    keep = eol + 1;
+  }
+  std::error_code error;
+  std::filesystem::resize_file(path_, keep, error);
+  if (error) throw std::runtime_error("cannot truncate " + path_ + ": " + error.message());
   file_ = openOrThrow(path_, "ab");
 }
 

@@ -44,6 +44,9 @@ class CsvWriter {
   /// values.size() differs from the number of columns, std::runtime_error on a write error.
   void row(const std::vector<double>& values);
 
+  /// Drops every row whose first column (the time) is later than `t` (rows are in time order):
+  /// a resumed run calls it before writing again. Throws std::runtime_error on a file error.
+  void dropRowsAfter(double t);
   /// Column names, in order.
   const std::vector<std::string>& columns() const { return columns_; }
   /// Path of the file.

@@ -13,91 +13,18 @@
 #include <utility>
 
 #include "apps/AtomicFile.hpp"
+#include "apps/Hdf5Handle.hpp"
 
 namespace slamsph::app {
 namespace {
 
-/// Turns HDF5's automatic error printing off for its lifetime and restores it afterwards:
-/// failures are reported by the exceptions thrown here instead.
-class ScopedErrorSilence {
- public:
-  ScopedErrorSilence() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~ScopedErrorSilence() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  ScopedErrorSilence(const ScopedErrorSilence&) = delete;
-  ScopedErrorSilence& operator=(const ScopedErrorSilence&) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
-
-/// Innermost description on HDF5's error stack ("" when empty).
-std::string lastHdf5Error() {
-  std::string text;
-  auto walk = [](unsigned n, const H5E_error2_t* err, void* out) -> herr_t {
-    if (n == 0 && err != nullptr && err->desc != nullptr) {
-      *static_cast<std::string*>(out) =
-          std::string(err->func_name != nullptr ? err->func_name : "") + ": " + err->desc;
-    }
-    return 0;
-  };
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, walk, &text);
-  return text;
-}
-
-/// Owns one HDF5 identifier and closes it with the matching H5?close.
-class Handle {
- public:
-  using Closer = herr_t (*)(hid_t);
-  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-  Handle(Handle&& other) noexcept : id_(std::exchange(other.id_, -1)), closer_(other.closer_) {}
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  Handle& operator=(Handle&&) = delete;
-  ~Handle() {
-    if (id_ >= 0) closer_(id_);
-  }
-  hid_t get() const { return id_; }
-
- private:
-  hid_t id_;
-  Closer closer_;
-};
-
-/// Wraps `id` or throws std::runtime_error("what path: hdf5 message") when it is negative.
-Handle checked(hid_t id, Handle::Closer closer, const std::string& what) {
-  if (id < 0) throw std::runtime_error(what + ": " + lastHdf5Error());
-  return Handle(id, closer);
-}
-
-void checkStatus(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error(what + ": " + lastHdf5Error());
-}
-
-/// File access properties: no file locking, so that a viewer holding the file cannot make the
-/// simulation fail (HDF5 >= 1.10.7; older versions honour HDF5_USE_FILE_LOCKING=FALSE).
-Handle fileAccess() {
-  Handle fapl = checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
-#if H5_VERSION_GE(1, 10, 7)
-  checkStatus(H5Pset_file_locking(fapl.get(), 0, 1), "H5Pset_file_locking");
-#endif
-  return fapl;
-}
-
-Handle createFile(const std::string& path) {
-  Handle fapl = fileAccess();
-  return checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
-                 "cannot create " + path);
-}
-
-Handle openFile(const std::string& path, bool writable) {
-  Handle fapl = fileAccess();
-  return checked(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl.get()),
-                 H5Fclose, "cannot open " + path);
-}
+using h5::checked;
+using h5::checkStatus;
+using h5::createFile;
+using h5::Handle;
+using h5::openFile;
+using h5::ScopedErrorSilence;
+using h5::writeStringAttribute;
 
 /// "snap_000003" for "/snap_000003" or "snap_000003".
 std::string stripSlash(const std::string& group) {
@@ -183,16 +110,6 @@ std::size_t readCount(hid_t file, const std::string& path, const std::string& gr
   }
   checkStatus(H5Sget_simple_extent_dims(space.get(), &n, nullptr), what);
   return static_cast<std::size_t>(n);
-}
-
-void writeStringAttribute(hid_t object, const char* name, const std::string& value,
-                          const std::string& what) {
-  Handle type = checked(H5Tcopy(H5T_C_S1), H5Tclose, what);
-  checkStatus(H5Tset_size(type.get(), std::max<std::size_t>(value.size(), 1)), what);
-  Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, what);
-  Handle attr = checked(H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                        H5Aclose, what);
-  checkStatus(H5Awrite(attr.get(), type.get(), value.c_str()), what);
 }
 
 /// One dataset of a snapshot: its name, file and memory types, data and units.

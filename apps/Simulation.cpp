@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -13,11 +14,14 @@
 #include "apps/BodyBuilder.hpp"
 #include "apps/BodyOutputs.hpp"
 #include "apps/CaseLoader.hpp"
+#include "apps/Checkpoint.hpp"
 #include "apps/FieldWriter.hpp"
 #include "apps/RunReport.hpp"
 #include "apps/SceneBuilder.hpp"
+#include "apps/SignalGuard.hpp"
 #include "apps/TerminalProgress.hpp"
 #include "apps/Version.hpp"
+#include "fluid/HealthCheck.hpp"
 #include "fluid/Rk3Ssp.hpp"
 
 namespace slamsph::app {
@@ -26,18 +30,6 @@ namespace {
 FieldView fieldView(const fluid::ParticleSet& ps) {
   return {ps.fluidCount(), ps.x.data(), ps.y.data(), ps.vx.data(), ps.vy.data(),
           ps.rho.data(),   ps.p.data(), ps.h.data(), ps.m.data(),  ps.id.data()};
-}
-
-/// Index of the first fluid row with a non-finite state, or −1.
-long firstNonFinite(const fluid::ParticleSet& ps) {
-  const std::size_t n = ps.fluidCount();
-  long bad = -1;
-  for (std::size_t i = 0; i < n && bad < 0; ++i) {
-    if (!std::isfinite(ps.x[i] + ps.y[i] + ps.vx[i] + ps.vy[i] + ps.rho[i])) {
-      bad = static_cast<long>(i);
-    }
-  }
-  return bad;
 }
 
 double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
@@ -93,6 +85,13 @@ double Simulation::firstTimeStep() {
   return std::min(fluid_.stableTimeStep(), cfg_.time.dt_max_s);
 }
 
+std::vector<coupling::BodyState> Simulation::bodyStates() const {
+  std::vector<coupling::BodyState> states;
+  for (const coupling::CoupledBody& b : system_->bodies())
+    states.push_back(b.state);
+  return states;
+}
+
 double Simulation::surfaceHeight() const {
   double surface = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < fluid_.particles().fluidCount(); ++i) {
@@ -118,10 +117,29 @@ RunOutcome Simulation::run(const RunOptions& opt) {
   namespace fs = std::filesystem;
   const int threads = opt.threads > 0 ? opt.threads : cfg_.run.threads;
   if (threads > 0) omp_set_num_threads(threads);
-  fs::create_directories(opt.out_dir);
-  fs::remove(fs::path(opt.out_dir) / "run.json");
+  const fs::path out(opt.out_dir);
+  const std::string checkpoint_path = (out / "checkpoint.h5").string();
+  const std::string case_toml = resolvedCaseToml(cfg_);
+  interrupt_signal_ = 0;
 
-  RunReport report((fs::path(opt.out_dir) / "run.json").string());
+  RunClock clk;
+  if (opt.resume) {
+    Checkpoint c = readCheckpoint(checkpoint_path);
+    if (c.case_toml != case_toml) {
+      throw std::runtime_error(checkpoint_path + " belongs to another case than " +
+                               (out / "case.toml").string());
+    }
+    clk = c.clock;
+    system_->restoreStates(c.bodies, clk.t);
+    fluid_.restore(c.fluid);
+  } else {
+    fs::create_directories(out);
+    fs::remove(out / "run.json");
+    fs::remove(checkpoint_path);
+    fs::remove(out / "last_good.h5");
+  }
+
+  RunReport report((out / "run.json").string());
   RunFigures& fig = report.figures();
   fig.status = RunStatus::Running;
   fig.case_name = cfg_.name;
@@ -129,110 +147,198 @@ RunOutcome Simulation::run(const RunOptions& opt) {
   fig.end_time_s = cfg_.time.end_s;
   fig.threads = omp_get_max_threads();
   report.write();
-  {
-    std::ofstream resolved(fs::path(opt.out_dir) / "case.toml");
-    resolved << resolvedCaseToml(cfg_);
+  if (!opt.resume) {
+    std::ofstream resolved(out / "case.toml");
+    resolved << case_toml;
   }
-  FieldWriter fields(opt.out_dir);
-  BodyOutputs body_out(cfg_, opt.out_dir, system_->bodies());
+  const auto mode = opt.resume ? CsvWriter::Mode::Append : CsvWriter::Mode::Truncate;
+  FieldWriter fields(opt.out_dir,
+                     opt.resume ? FieldWriter::Mode::Append : FieldWriter::Mode::Truncate);
+  BodyOutputs body_out(cfg_, opt.out_dir, system_->bodies(), mode);
+  if (opt.resume) {
+    fields.dropSnapshotsAfter(clk.t);
+    body_out.dropRowsAfter(clk.t);
+  }
   const bool has_bodies = !system_->bodies().empty();
   const double body_every = cfg_.output.bodies_every_s;
-  double next_body = 0.0;
-  std::size_t next_profile = 0;
   const auto& profile_times = cfg_.output.profile_times_s;
+  const double every = cfg_.output.fields_every_s;
+  const double ck_every = cfg_.output.checkpoint_every_s;
   ProgressOptions popt;
   popt.quiet = opt.quiet;
   popt.interval_s = cfg_.output.progress_every_s;
   ProgressReporter progress(popt);
+  SignalGuard signals;
 
   const auto t_start = std::chrono::steady_clock::now();
-  double t = 0.0, particle_steps = 0.0;
-  long step = 0;
-  {
-    // Ballistic start: the fluid at rest is not stepped while free bodies fall towards it.
-    t = std::min(system_->ballisticStart(surfaceHeight(), 2.0 * cfg_.fluid.h0_m, gravity()),
-                 cfg_.time.end_s);
-    fig.skipped_time_s = t;
-    next_body = t;
-    while (next_profile < profile_times.size() && profile_times[next_profile] < t)
-      ++next_profile;
-  }
-  const double every = cfg_.output.fields_every_s;
-  double next_output = every > 0.0 ? (std::floor(t / every) + 1.0) * every : cfg_.time.end_s;
-  system_->beginStep();
-  fields.write(t, fieldView(fluid_.particles()));
-  double last_written = t;
+  const double wall_before = clk.wall_s;
+  auto wallNow = [&]() { return wall_before + seconds(t_start, std::chrono::steady_clock::now()); };
   auto bodyOutputs = [&]() {
-    if (has_bodies && t >= next_body - 1e-12) {
-      body_out.write(t, *system_);
-      next_body = body_every > 0.0 ? next_body + body_every : t;
+    if (has_bodies && clk.t >= clk.next_body - 1e-12) {
+      body_out.write(clk.t, *system_);
+      clk.next_body = body_every > 0.0 ? clk.next_body + body_every : clk.t;
     }
-    while (next_profile < profile_times.size() && t >= profile_times[next_profile] - 1e-12) {
-      body_out.writeProfiles(t, *system_);
-      ++next_profile;
+    while (clk.next_profile < profile_times.size() &&
+           clk.t >= profile_times[clk.next_profile] - 1e-12) {
+      body_out.writeProfiles(clk.t, *system_);
+      ++clk.next_profile;
     }
   };
-  bodyOutputs();
+  if (!opt.resume) {
+    // Ballistic start: the fluid at rest is not stepped while free bodies fall towards it.
+    clk.t = std::min(system_->ballisticStart(surfaceHeight(), 2.0 * cfg_.fluid.h0_m, gravity()),
+                     cfg_.time.end_s);
+    clk.skipped_time_s = clk.t;
+    clk.next_body = clk.t;
+    while (clk.next_profile < profile_times.size() && profile_times[clk.next_profile] < clk.t)
+      ++clk.next_profile;
+    clk.next_output = every > 0.0 ? (std::floor(clk.t / every) + 1.0) * every : cfg_.time.end_s;
+    clk.next_checkpoint = ck_every > 0.0 ? (std::floor(clk.t / ck_every) + 1.0) * ck_every : 0.0;
+    system_->beginStep();
+    fields.write(clk.t, fieldView(fluid_.particles()));
+    clk.last_written = clk.t;
+    bodyOutputs();
+  }
+  fig.skipped_time_s = clk.skipped_time_s;
 
   auto fill = [&](double wall) {
     const fluid::FluidCounters& c = fluid_.counters();
-    fig.steps = step;
-    fig.simulated_time_s = t;
+    fig.steps = clk.step;
+    fig.simulated_time_s = clk.t;
     fig.wall_s = wall;
     fig.particles_now = static_cast<std::int64_t>(fluid_.particles().fluidCount());
     fig.particles_removed = static_cast<std::int64_t>(c.removed);
     fig.ghosts = static_cast<std::int64_t>(fluid_.particles().ghostCount());
-    fig.particle_steps_per_s = wall > 0.0 ? particle_steps / wall : 0.0;
-    fig.pair_interactions_per_s = wall > 0.0 ? c.pair_entries / wall : 0.0;
+    fig.particle_steps_per_s = wall > 0.0 ? clk.particle_steps / wall : 0.0;
+    const double segment = wall - wall_before;  // the counters below cover this process only
+    fig.pair_interactions_per_s = segment > 0.0 ? c.pair_entries / segment : 0.0;
     fig.neighbour_rebuilds = fluid_.neighbours().builds();
     fig.peak_memory_bytes = peakMemoryBytes();
+    fig.extra_numbers["hull_push_outs"] = static_cast<double>(c.pushed_out);
     fig.extra_numbers["particle_force_evaluations_per_s"] =
-        wall > 0.0 ? c.particle_evaluations / wall : 0.0;
+        segment > 0.0 ? c.particle_evaluations / segment : 0.0;
+  };
+  double last_checkpoint_wall = wallNow();
+  auto checkpoint = [&]() {
+    clk.wall_s = wallNow();
+    writeCheckpoint(checkpoint_path, {case_toml, clk, fluid_.restartState(), bodyStates()});
+    last_checkpoint_wall = clk.wall_s;
+  };
+  auto finish = [&](RunStatus status, const std::string& message) {
+    fill(wallNow());
+    fig.status = status;
+    fig.message = message;
+    report.write();
   };
 
-  while (t < cfg_.time.end_s && (cfg_.time.max_steps <= 0 || step < cfg_.time.max_steps)) {
+  const fluid::HealthLimits limits{cfg_.run.density_min_ratio * cfg_.fluid.rho0_kgm3,
+                                   cfg_.run.density_max_ratio * cfg_.fluid.rho0_kgm3,
+                                   cfg_.run.hull_penetration_limit_over_h};
+  while (clk.t < cfg_.time.end_s && (cfg_.time.max_steps <= 0 || clk.step < cfg_.time.max_steps)) {
     system_->beginStep();
-    double stop = next_output;
-    if (next_profile < profile_times.size()) stop = std::min(stop, profile_times[next_profile]);
-    const double dt = nextTimeStep(t, stop);
-    fluid::rk3Step(*system_, t, dt);
-    t = (t + dt >= stop - 1e-15 * stop) ? stop : t + dt;
-    system_->pushMotion(t);
-    ++step;
-    particle_steps += static_cast<double>(fluid_.particles().fluidCount());
-    const long bad = firstNonFinite(fluid_.particles());
-    const double wall = seconds(t_start, std::chrono::steady_clock::now());
-    if (bad >= 0) {
-      std::ostringstream msg;
-      msg << "non-finite state of particle id " << fluid_.particles().id[bad] << " at step " << step
-          << ", t = " << t << " s";
-      fill(wall);
-      fig.status = RunStatus::Failed;
-      fig.message = msg.str();
-      report.write();
+    double stop = clk.next_output;
+    if (clk.next_profile < profile_times.size())
+      stop = std::min(stop, profile_times[clk.next_profile]);
+    const double dt = nextTimeStep(clk.t, stop);
+    const double t_before = clk.t;
+    fluid::rk3Step(*system_, clk.t, dt);
+    clk.t = (clk.t + dt >= stop - 1e-15 * stop) ? stop : clk.t + dt;
+    system_->pushMotion(clk.t);
+    ++clk.step;
+    clk.particle_steps += static_cast<double>(fluid_.particles().fluidCount());
+    const std::string defect = diagnose(clk, limits);
+    if (!defect.empty()) {
       progress.breakLine();
+      const std::string saved = writeLastGood(out, fields, case_toml, clk, t_before);
+      std::ostringstream msg;
+      msg << "step " << clk.step << ", t = " << clk.t << " s: " << defect << "; " << saved;
+      finish(RunStatus::Failed, msg.str());
       return RunOutcome::Failed;
     }
     bodyOutputs();
-    if (t >= next_output || t >= cfg_.time.end_s) {
-      fields.write(t, fieldView(fluid_.particles()));
-      last_written = t;
-      next_output = every > 0.0 ? next_output + every : cfg_.time.end_s;
+    const double wall = wallNow();
+    if (clk.t >= clk.next_output || clk.t >= cfg_.time.end_s) {
+      fields.write(clk.t, fieldView(fluid_.particles()));
+      clk.last_written = clk.t;
+      clk.next_output = every > 0.0 ? clk.next_output + every : cfg_.time.end_s;
       fill(wall);
       report.write();
     }
-    progress.update({t, cfg_.time.end_s, step, fluid_.particles().fluidCount(), wall,
-                     wall > 0.0 ? particle_steps / wall : 0.0});
+    const bool ck_due = (ck_every > 0.0 && clk.t >= clk.next_checkpoint - 1e-12) ||
+                        (cfg_.output.checkpoint_every_wall_s > 0.0 &&
+                         wall - last_checkpoint_wall >= cfg_.output.checkpoint_every_wall_s);
+    if (ck_every > 0.0) {
+      while (clk.next_checkpoint <= clk.t + 1e-12)
+        clk.next_checkpoint += ck_every;
+    }
+    if (signals.pending() != 0) {
+      checkpoint();
+      progress.breakLine();
+      interrupt_signal_ = signals.pending();
+      std::ostringstream msg;
+      msg << "interrupted by " << (interrupt_signal_ == SIGINT ? "SIGINT" : "SIGTERM")
+          << " at step " << clk.step << ", t = " << clk.t
+          << " s; continue with: slamsph run --resume " << opt.out_dir;
+      finish(RunStatus::Interrupted, msg.str());
+      return RunOutcome::Interrupted;
+    }
+    if (ck_due && clk.t < cfg_.time.end_s) checkpoint();
+    progress.update({clk.t, cfg_.time.end_s, clk.step, fluid_.particles().fluidCount(), wall,
+                     wall > 0.0 ? clk.particle_steps / wall : 0.0});
   }
-  const double wall = seconds(t_start, std::chrono::steady_clock::now());
-  if (t != last_written) fields.write(t, fieldView(fluid_.particles()));
-  fill(wall);
-  fig.status = RunStatus::Completed;
-  fig.message = t >= cfg_.time.end_s ? "reached the end time" : "reached time.max_steps";
-  report.write();
-  progress.finish({t, cfg_.time.end_s, step, fluid_.particles().fluidCount(), wall,
-                   wall > 0.0 ? particle_steps / wall : 0.0});
+  if (clk.t != clk.last_written) fields.write(clk.t, fieldView(fluid_.particles()));
+  finish(RunStatus::Completed,
+         clk.t >= cfg_.time.end_s ? "reached the end time" : "reached time.max_steps");
+  const double wall = wallNow();
+  progress.finish({clk.t, cfg_.time.end_s, clk.step, fluid_.particles().fluidCount(), wall,
+                   wall > 0.0 ? clk.particle_steps / wall : 0.0});
   return RunOutcome::Completed;
+}
+
+std::string Simulation::diagnose(RunClock& clk, const fluid::HealthLimits& limits) const {
+  const fluid::HealthReport health = fluid::checkHealth(fluid_, limits);
+  if (!health.ok()) return health.describe();
+  // Weak compressibility: the bulk of the flow and the bodies stay below the Mach limit.
+  double u = fluid::bulkSpeed(fluid_.particles(), kBulkFraction);
+  for (const coupling::CoupledBody& b : system_->bodies())
+    u = std::max(u, std::hypot(b.state.vx, b.state.vy));
+  const double mach = u / cfg_.fluid.c0_ms;
+  clk.mach_steps = mach > cfg_.run.mach_limit ? clk.mach_steps + 1 : 0;
+  if (clk.mach_steps >= cfg_.run.mach_limit_steps) {
+    std::ostringstream msg;
+    msg << "Mach number " << mach << " (bulk speed " << u << " m/s over c0 = " << cfg_.fluid.c0_ms
+        << " m/s) above run.mach_limit = " << cfg_.run.mach_limit << " for " << clk.mach_steps
+        << " steps: raise fluid.c0_ms";
+    return msg.str();
+  }
+  return "";
+}
+
+std::string Simulation::writeLastGood(const std::filesystem::path& out, FieldWriter& fields,
+                                      const std::string& case_toml, const RunClock& clk,
+                                      double t_before) {
+  // The state at the start of the failed step: the last state that passed every check.
+  RunClock good = clk;
+  good.t = t_before;
+  good.step = clk.step - 1;
+  fluid::FluidRestart r = fluid_.savedRestartState();
+  std::vector<double> p(r.size());
+  for (std::size_t i = 0; i < r.size(); ++i)
+    p[i] = fluid_.eos().pressure(r.rho[i]);
+  std::ostringstream where;
+  where << "last good state (step " << good.step << ", t = " << good.t << " s)";
+  try {
+    writeCheckpoint((out / "last_good.h5").string(), {case_toml, good, r, system_->savedStates()});
+    where << " in last_good.h5";
+    if (good.t > clk.last_written) {
+      fields.write(good.t, {r.size(), r.x.data(), r.y.data(), r.vx.data(), r.vy.data(),
+                            r.rho.data(), p.data(), r.h.data(), r.m.data(), r.id.data()});
+      where << " and as the last snapshot of fields.h5";
+    }
+  } catch (const std::exception& e) {
+    where << " could not be written: " << e.what();
+  }
+  return where.str();
 }
 
 }  // namespace slamsph::app

@@ -2,13 +2,17 @@
 /// @file Simulation.hpp
 /// The time loop of a case: steps, outputs, progress, run.json.
 
+#include <memory>
 #include <string>
 
-#include <memory>
+#include <filesystem>
 
 #include "apps/CaseConfig.hpp"
+#include "apps/Checkpoint.hpp"
+#include "apps/FieldWriter.hpp"
 #include "coupling/CoupledSystem.hpp"
 #include "fluid/FluidSolver.hpp"
+#include "fluid/HealthCheck.hpp"
 
 namespace slamsph::app {
 
@@ -17,12 +21,14 @@ struct RunOptions {
   std::string out_dir;  ///< output folder
   int threads = 0;      ///< OpenMP threads (0: the case's run.threads, then all cores)
   bool quiet = false;   ///< no progress output
+  bool resume = false;  ///< continue from out_dir/checkpoint.h5 instead of starting afresh
 };
 
 /// Outcome of a run.
 enum class RunOutcome {
-  Completed,  ///< reached the end time
-  Failed      ///< stopped on an error; run.json says why
+  Completed,   ///< reached the end time
+  Failed,      ///< stopped on an error; run.json says why
+  Interrupted  ///< stopped by SIGINT / SIGTERM after writing a checkpoint
 };
 
 /// One simulation of a case.
@@ -31,8 +37,11 @@ class Simulation {
   /// Builds the scene of a resolved case.
   explicit Simulation(CaseConfig cfg);
 
-  /// Runs to the end time, writing every output into opt.out_dir.
+  /// Runs to the end time, writing every output into opt.out_dir; with opt.resume, continues
+  /// from the checkpoint in opt.out_dir (whose case must be this one) bit-identically.
   RunOutcome run(const RunOptions& opt);
+  /// The signal that interrupted the last run() (SIGINT or SIGTERM), or 0.
+  int interruptSignal() const { return interrupt_signal_; }
 
   /// The first time step of the case [s].
   double firstTimeStep();
@@ -52,7 +61,16 @@ class Simulation {
   const CaseConfig& config() const { return cfg_; }
 
  private:
+  /// Fraction of the particles whose speed sets the bulk Mach number (the rest: jets, spray).
+  static constexpr double kBulkFraction = 0.9;
+
   double nextTimeStep(double t, double next_output);
+  /// The defect of the state after a step ("" when sound); counts steps above the Mach limit.
+  std::string diagnose(RunClock& clk, const fluid::HealthLimits& limits) const;
+  /// Writes the state at the start of the failed step; returns where it went.
+  std::string writeLastGood(const std::filesystem::path& out, FieldWriter& fields,
+                            const std::string& case_toml, const RunClock& clk, double t_before);
+  std::vector<coupling::BodyState> bodyStates() const;
   double surfaceHeight() const;
   double gravity() const;
 
@@ -60,6 +78,7 @@ class Simulation {
   std::vector<coupling::CoupledBody> bodies_;  // handed to system_ once the fluid is built
   fluid::FluidSolver fluid_;
   std::unique_ptr<coupling::CoupledSystem> system_;  // refers to fluid_
+  int interrupt_signal_ = 0;
 };
 
 }  // namespace slamsph::app

@@ -22,10 +22,12 @@ constexpr const char* kHelp =
     "\n"
     "usage:\n"
     "  slamsph run CASE.toml [--out DIR] [--set key.path=value]... [--threads N] [--quiet]\n"
+    "  slamsph run --resume DIR [--threads N] [--quiet]\n"
     "  slamsph check CASE.toml [--set key.path=value]...\n"
     "  slamsph --version | --help | run --help\n"
     "\n"
-    "exit status: 0 success, 2 bad input (case file or command line), 3 the run failed\n";
+    "exit status: 0 success, 2 bad input (case file or command line), 3 the run failed,\n"
+    "  130 / 143 interrupted by SIGINT / SIGTERM (a checkpoint was written: --resume DIR)\n";
 
 constexpr const char* kRunHelp =
     "slamsph run CASE.toml [options]\n"
@@ -33,7 +35,11 @@ constexpr const char* kRunHelp =
     "  --set key.path=VAL   override any case key, e.g. --set fluid.h0_m=0.0024\n"
     "  --threads N          OpenMP threads (default: the case's run.threads, else all cores)\n"
     "  --quiet              no progress output\n"
-    "outputs: case.toml (resolved), run.json, fields.h5 + fields.xdmf (ParaView)\n";
+    "  --resume DIR         continue the run in DIR from its checkpoint.h5 (no CASE.toml: the\n"
+    "                       case is DIR/case.toml); the results equal an uninterrupted run's\n"
+    "outputs: case.toml (resolved), run.json, fields.h5 + fields.xdmf (ParaView),\n"
+    "  checkpoint.h5 (output.checkpoint_every_s / _wall_s, and on SIGINT / SIGTERM),\n"
+    "  last_good.h5 (a failed run's last sound state)\n";
 
 /// Parsed command line of `run` and `check`.
 struct CommandLine {
@@ -44,6 +50,7 @@ struct CommandLine {
   int threads = 0;
   bool quiet = false;
   bool help = false;
+  std::string resume_dir;
 };
 
 /// A usage error (exit status 2).
@@ -77,7 +84,9 @@ CommandLine parse(int argc, char** argv) {
       } catch (const std::exception&) {
         throw UsageError("--threads expects a positive integer, got '" + v + "'");
       }
-    } else if (a == "--quiet" || a == "-q")
+    } else if (a == "--resume")
+      cl.resume_dir = value("--resume");
+    else if (a == "--quiet" || a == "-q")
       cl.quiet = true;
     else if (!a.empty() && a[0] == '-')
       throw UsageError("unknown option '" + a + "'");
@@ -85,6 +94,14 @@ CommandLine parse(int argc, char** argv) {
       cl.case_path = a;
     else
       throw UsageError("unexpected argument '" + a + "'");
+  }
+  if (!cl.resume_dir.empty()) {
+    if (cl.command != "run") throw UsageError("--resume belongs to 'run'");
+    if (!cl.case_path.empty() || !cl.overrides.empty() || !cl.out_dir.empty()) {
+      throw UsageError(
+          "--resume DIR takes the case from DIR/case.toml: no CASE.toml, --set or --out");
+    }
+    cl.case_path = (std::filesystem::path(cl.resume_dir) / "case.toml").string();
   }
   if (!cl.help && cl.case_path.empty()) throw UsageError(cl.command + " needs a case file");
   return cl;
@@ -116,17 +133,32 @@ int check(const CommandLine& cl) {
 }
 
 int run(const CommandLine& cl) {
+  const bool resume = !cl.resume_dir.empty();
+  if (resume && !std::filesystem::exists(cl.case_path)) {
+    throw UsageError("--resume " + cl.resume_dir + ": no case.toml there (not a run folder?)");
+  }
   auto cfg = slamsph::app::loadCase(cl.case_path, cl.overrides);
   slamsph::app::RunOptions opt;
-  opt.out_dir =
-      cl.out_dir.empty() ? (std::filesystem::path("out") / cfg.name).string() : cl.out_dir;
+  opt.out_dir = resume               ? cl.resume_dir
+                : cl.out_dir.empty() ? (std::filesystem::path("out") / cfg.name).string()
+                                     : cl.out_dir;
   opt.threads = cl.threads;
   opt.quiet = cl.quiet;
+  opt.resume = resume;
+  if (resume && !std::filesystem::exists(std::filesystem::path(opt.out_dir) / "checkpoint.h5")) {
+    throw UsageError("--resume " + opt.out_dir + ": no checkpoint.h5 to continue from");
+  }
   slamsph::app::Simulation sim(std::move(cfg));
   const auto outcome = sim.run(opt);
   if (outcome == slamsph::app::RunOutcome::Failed) {
     std::fprintf(stderr, "error: the run failed; see %s/run.json\n", opt.out_dir.c_str());
     return 3;
+  }
+  if (outcome == slamsph::app::RunOutcome::Interrupted) {
+    std::fprintf(stderr,
+                 "interrupted: checkpoint written; continue with: slamsph run --resume %s\n",
+                 opt.out_dir.c_str());
+    return 128 + sim.interruptSignal();
   }
   if (!cl.quiet) std::fprintf(stderr, "results in %s\n", opt.out_dir.c_str());
   return 0;

@@ -47,8 +47,9 @@ bool boxesOverlap(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
 }
 
 [[noreturn]] void throwSelfIntersection(std::size_t i, std::size_t j) {
-  throw std::invalid_argument("hull polygon self-intersects at edges " + std::to_string(i) +
-                              " and " + std::to_string(j));
+  throw HullPolygonError(
+      "hull polygon self-intersects at edges " + std::to_string(i) + " and " + std::to_string(j),
+      {i, j});
 }
 
 }  // namespace
@@ -61,14 +62,14 @@ HullPolygon::HullPolygon(std::vector<Vec2> vertices) : vertices_(std::move(verti
 void HullPolygon::validate() const {
   const std::size_t n = vertices_.size();
   if (n < 3) {
-    throw std::invalid_argument("hull polygon needs at least 3 vertices, got " + std::to_string(n));
+    throw HullPolygonError("hull polygon needs at least 3 vertices, got " + std::to_string(n), {});
   }
   Vec2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   Vec2 hi = -lo;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& v = vertices_[i];
     if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
-      throw std::invalid_argument("hull polygon vertex " + std::to_string(i) + " is not finite");
+      throw HullPolygonError("hull polygon vertex " + std::to_string(i) + " is not finite", {i});
     }
     lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
     hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
@@ -77,9 +78,11 @@ void HullPolygon::validate() const {
   const double min_length = 1e-12 * norm(hi - lo);
   for (std::size_t i = 0; i < n; ++i) {
     if (norm(vertices_[(i + 1) % n] - vertices_[i]) <= min_length) {
-      throw std::invalid_argument("hull polygon has a zero-length edge " + std::to_string(i) +
-                                  " (vertices " + std::to_string(i) + " and " +
-                                  std::to_string((i + 1) % n) + " coincide)");
+      const std::size_t j = (i + 1) % n;
+      throw HullPolygonError("hull polygon has a zero-length edge " + std::to_string(i) +
+                                 " (vertices " + std::to_string(i) + " and " + std::to_string(j) +
+                                 " coincide)",
+                             {std::min(i, j), std::max(i, j)});
     }
   }
   // Adjacent edges only share their common vertex unless one folds back onto the other.
@@ -107,7 +110,7 @@ void HullPolygon::validate() const {
   for (std::size_t i = 1; i + 1 < n; ++i) {
     twice_area += cross(vertices_[i] - vertices_[0], vertices_[i + 1] - vertices_[0]);
   }
-  if (!(twice_area > 0.0)) throw std::invalid_argument("hull polygon is clockwise");
+  if (!(twice_area > 0.0)) throw HullPolygonError("hull polygon is clockwise", {});
 }
 
 void HullPolygon::buildEdges() {

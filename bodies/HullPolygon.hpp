@@ -3,6 +3,9 @@
 /// A validated, counter-clockwise closed polygon describing a hull section in the body frame.
 
 #include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "bodies/Vec2.hpp"
@@ -19,6 +22,23 @@ struct ClosestPoint {
   Vec2 normal;                   ///< outward unit normal at point (see closestPoint)
 };
 
+/// The std::invalid_argument that HullPolygon's constructor throws, with the vertices at fault
+/// (so that a reader can point at the rows they came from).
+class HullPolygonError : public std::invalid_argument {
+ public:
+  /// `what` as for std::invalid_argument; `vertices` as returned by vertices().
+  HullPolygonError(const std::string& what, std::vector<std::size_t> vertices)
+      : std::invalid_argument(what), vertices_(std::move(vertices)) {}
+
+  /// Indices of the vertices at fault, in increasing order: the non-finite vertex, the two ends
+  /// of a zero-length edge, or the first vertex of each of two intersecting edges; empty when
+  /// the polygon as a whole is at fault (too few vertices, clockwise).
+  const std::vector<std::size_t>& vertices() const noexcept { return vertices_; }
+
+ private:
+  std::vector<std::size_t> vertices_;
+};
+
 /// Where a curvilinear abscissa falls on the boundary.
 struct EdgeLocation {
   std::size_t edge = 0;  ///< edge index i
@@ -31,10 +51,11 @@ struct EdgeLocation {
 /// boundary from vertex 0 (s = 0) in the vertex order, s ∈ [0, perimeter).
 class HullPolygon {
  public:
-  /// Validates and stores the vertices. Throws std::invalid_argument when there are fewer than
-  /// 3 vertices, a coordinate is not finite, an edge has zero length (relative to the bounding
-  /// box, 1e-12), two edges intersect ("hull polygon self-intersects at edges i and j"), or the
-  /// polygon is clockwise ("hull polygon is clockwise"). The self-intersection test is O(n²).
+  /// Validates and stores the vertices. Throws HullPolygonError (a std::invalid_argument) when
+  /// there are fewer than 3 vertices, a coordinate is not finite, an edge has zero length
+  /// (relative to the bounding box, 1e-12), two edges intersect ("hull polygon self-intersects
+  /// at edges i and j"), or the polygon is clockwise ("hull polygon is clockwise"). The
+  /// self-intersection test is O(n²).
   explicit HullPolygon(std::vector<Vec2> vertices);
 
   /// Number of vertices (= number of edges).

@@ -51,6 +51,25 @@ bool parseNumber(std::string_view field, double& value) {
   return ec == std::errc() && end == field.data() + field.size();
 }
 
+/// "PATH:LINE: WHAT (lines L1 and L2)" for the vertices at fault of `error` (read from the lines
+/// `vertex_lines` of the file `path`); "PATH: WHAT" when the polygon as a whole is at fault.
+std::string polygonErrorText(const std::string& path, const std::vector<std::size_t>& vertex_lines,
+                             const HullPolygonError& error) {
+  std::vector<std::size_t> lines;
+  for (const std::size_t vertex : error.vertices()) {
+    if (vertex < vertex_lines.size()) lines.push_back(vertex_lines[vertex]);
+  }
+  if (lines.empty()) return path + ": " + error.what();
+  std::string text = path + ":" + std::to_string(lines.front()) + ": " + error.what();
+  if (lines.size() == 1) return text;
+  text += " (lines ";
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    if (k > 0) text += k + 1 == lines.size() ? " and " : ", ";
+    text += std::to_string(lines[k]);
+  }
+  return text + ")";
+}
+
 }  // namespace
 
 WedgeParams zhaoWedgeParams(double side_height_m) {
@@ -119,6 +138,7 @@ HullPolygon readPolygonCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open hull polygon file '" + path + "'");
   std::vector<Vec2> vertices;
+  std::vector<std::size_t> vertex_lines;  // line of each vertex in the file
   std::string line;
   std::size_t line_no = 0;
   bool header_allowed = true;
@@ -146,13 +166,17 @@ HullPolygon readPolygonCsv(const std::string& path) {
                                std::string(row) + "'");
     }
     vertices.push_back({x, y});
+    vertex_lines.push_back(line_no);
   }
   if (in.bad()) throw std::runtime_error("error reading hull polygon file '" + path + "'");
-  if (vertices.size() > 1 && vertices.back() == vertices.front()) vertices.pop_back();
+  if (vertices.size() > 1 && vertices.back() == vertices.front()) {
+    vertices.pop_back();
+    vertex_lines.pop_back();
+  }
   try {
     return HullPolygon(std::move(vertices));
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(path + ": " + e.what());
+  } catch (const HullPolygonError& e) {
+    throw std::runtime_error(polygonErrorText(path, vertex_lines, e));
   }
 }
 

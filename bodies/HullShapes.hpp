@@ -58,7 +58,9 @@ HullPolygon makeCylinder(double radius_m, std::size_t n_segments);
 /// first non-blank character is `#` are skipped; the first remaining line may be a header
 /// (neither field a number). A last vertex equal to the first (closed ring) is dropped.
 /// Throws std::runtime_error naming the file (and the line for a malformed row) when the file
-/// cannot be read, a row is not two finite numbers, or the polygon fails validation.
+/// cannot be read, a row is not two finite numbers, or the polygon fails validation
+/// (HullPolygon: then "PATH:LINE: ... (lines L1 and L2)" with the lines of the vertices at
+/// fault, or "PATH: ..." when the polygon as a whole is, e.g. clockwise).
 HullPolygon readPolygonCsv(const std::string& path);
 
 }  // namespace slamsph::bodies

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace slamsph::coupling {
 
@@ -123,6 +125,21 @@ void CoupledSystem::stageUpdate(double a, double b_coef, double dt) {
       s.omega = a * s0.omega + b_coef * (s.omega + dt * b.acceleration.alpha);
     }
   }
+}
+
+}  // namespace slamsph::coupling
+
+namespace slamsph::coupling {
+
+void CoupledSystem::restoreStates(const std::vector<BodyState>& states, double t) {
+  if (states.size() != bodies_.size()) {
+    throw std::invalid_argument("restoring " + std::to_string(states.size()) +
+                                " body states into a scene of " + std::to_string(bodies_.size()) +
+                                " bodies");
+  }
+  for (std::size_t k = 0; k < bodies_.size(); ++k)
+    bodies_[k].state = states[k];
+  pushMotion(t);
 }
 
 }  // namespace slamsph::coupling

@@ -82,6 +82,11 @@ class CoupledSystem {
   double ballisticDuration(double surface_y, double clearance, double gravity) const;
   /// Sets the body motion at time t (imposed velocities) and passes it to the fluid walls.
   void pushMotion(double t);
+  /// The body states at the start of the last step (saveState()), in body order.
+  const std::vector<BodyState>& savedStates() const { return saved_; }
+  /// Sets the state of every body (a resumed run), then pushes the hull motions of time t.
+  /// Throws std::invalid_argument when the count differs from the bodies'.
+  void restoreStates(const std::vector<BodyState>& states, double t);
 
  private:
   fluid::FluidSolver& fluid_;

@@ -104,7 +104,22 @@ bool FluidSolver::hullsMovedTooFar() const {
   return false;
 }
 
+void FluidSolver::pushOutOfHulls() {
+  if (!prm_.hull_push_out || walls_.hullCount() == 0) return;
+  const std::size_t n = ps_.fluidCount();
+  const int hulls = static_cast<int>(walls_.hullCount());
+  std::size_t moved = 0;
+#pragma omp parallel for schedule(static) reduction(+ : moved)
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < hulls; ++k) {
+      if (walls_.pushOutOfHull(k, ps_.x[i], ps_.y[i], ps_.vx[i], ps_.vy[i])) ++moved;
+    }
+  }
+  counters_.pushed_out += moved;
+}
+
 void FluidSolver::prepare(bool allow_reorder) {
+  pushOutOfHulls();
   updatePressure();
   if (!force_rebuild_) {
     ghosts_.refresh(ps_, walls_, ghost_opt_);
@@ -228,6 +243,77 @@ std::vector<double> FluidSolver::shepardSums() {
               ShepardEvaluator{ps_.x.data(), ps_.y.data(), ps_.rho.data(), ps_.h.data(),
                                ps_.m.data(), s.data()});
   return s;
+}
+
+}  // namespace slamsph::fluid
+
+namespace slamsph::fluid {
+
+FluidRestart FluidSolver::restartState() const {
+  const std::size_t n = ps_.fluidCount();
+  FluidRestart r;
+  r.x.assign(ps_.x.begin(), ps_.x.begin() + n);
+  r.y.assign(ps_.y.begin(), ps_.y.begin() + n);
+  r.vx.assign(ps_.vx.begin(), ps_.vx.begin() + n);
+  r.vy.assign(ps_.vy.begin(), ps_.vy.begin() + n);
+  r.rho.assign(ps_.rho.begin(), ps_.rho.begin() + n);
+  r.h.assign(ps_.h.begin(), ps_.h.begin() + n);
+  r.m.assign(ps_.m.begin(), ps_.m.begin() + n);
+  r.id.assign(ps_.id.begin(), ps_.id.begin() + n);
+  if (!force_rebuild_ && nl_.builds() > 0 && nl_.builtX().size() >= n) {
+    r.x_built.assign(nl_.builtX().begin(), nl_.builtX().begin() + n);
+    r.y_built.assign(nl_.builtY().begin(), nl_.builtY().begin() + n);
+    r.hull_pose_built = hull_pose_built_;
+  }
+  r.builds_since_sort = nl_.builds() - last_sort_build_;
+  r.removed = counters_.removed;
+  return r;
+}
+
+FluidRestart FluidSolver::savedRestartState() const {
+  FluidRestart r = restartState();
+  if (x0_.size() == r.size()) {
+    r.x = x0_;
+    r.y = y0_;
+    r.vx = vx0_;
+    r.vy = vy0_;
+    r.rho = rho0_;
+  }
+  return r;
+}
+
+void FluidSolver::restore(const FluidRestart& r) {
+  const std::size_t n = r.size();
+  ParticleSet ps;
+  for (std::size_t i = 0; i < n; ++i) {
+    ps.addFluid(r.x[i], r.y[i], r.vx[i], r.vy[i], r.rho[i], r.h[i], r.m[i], r.id[i]);
+  }
+  ps_ = std::move(ps);
+  counters_.removed = r.removed;
+  updatePressure();
+  const bool exact = r.x_built.size() == n && r.hull_pose_built.size() == walls_.hullCount();
+  if (exact) {
+    // Rebuild from the positions and hull poses of the last build, then put the current ones
+    // back: the ghost selection and the list are those of the uninterrupted run.
+    std::vector<HullMotion> now;
+    for (std::size_t k = 0; k < walls_.hullCount(); ++k) {
+      now.push_back(walls_.hullMotion(static_cast<int>(k)));
+      HullMotion then = now.back();
+      then.pose = r.hull_pose_built[k];
+      walls_.setHullMotion(static_cast<int>(k), then);
+    }
+    std::copy(r.x_built.begin(), r.x_built.end(), ps_.x.begin());
+    std::copy(r.y_built.begin(), r.y_built.end(), ps_.y.begin());
+    rebuild(false);
+    std::copy(r.x.begin(), r.x.end(), ps_.x.begin());
+    std::copy(r.y.begin(), r.y.end(), ps_.y.begin());
+    for (std::size_t k = 0; k < now.size(); ++k)
+      walls_.setHullMotion(static_cast<int>(k), now[k]);
+    ghosts_.refresh(ps_, walls_, ghost_opt_);
+  } else {
+    force_rebuild_ = true;
+  }
+  last_sort_build_ = nl_.builds() - r.builds_since_sort;
 }
 
 }  // namespace slamsph::fluid

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "fluid/FluidRestart.hpp"
 #include "fluid/GhostBuilder.hpp"
 #include "fluid/NeighbourList.hpp"
 #include "fluid/ParticleSet.hpp"
@@ -28,7 +29,11 @@ struct FluidParams {
   int sort_every = 10;   ///< reorder by cell every N list builds
   double cfl = 0.23;     ///< K of the time step (15)
   GhostPressure ghost_pressure = GhostPressure::Copy;  ///< ghost pressure rule
-  DomainBox domain{-1e9, 1e9, -1e9, 1e9};              ///< particles leaving it are removed
+  /// Put fluid particles that crossed into a hull back out (mirror position, reflected normal
+  /// velocity) before each evaluation: mirror ghosts repel a particle less the closer it gets,
+  /// since ∇W → 0 at r → 0, so a free-surface particle met by a keel can slip through.
+  bool hull_push_out = true;
+  DomainBox domain{-1e9, 1e9, -1e9, 1e9};  ///< particles leaving it are removed
 };
 
 /// Force and moment (about G) on a hull, per unit length, world frame.
@@ -44,6 +49,7 @@ struct FluidCounters {
   double particle_evaluations = 0.0;  ///< Σ fluid particles over evaluations
   double pair_entries = 0.0;          ///< Σ Verlet entries over evaluations
   std::size_t removed = 0;            ///< fluid particles removed (left the domain)
+  std::size_t pushed_out = 0;         ///< times a particle was put back out of a hull
 };
 
 /// Fluid state, ghosts, neighbour list and rates; advanced by rk3Step().
@@ -99,11 +105,21 @@ class FluidSolver {
   /// Forces a ghost and neighbour rebuild at the next evaluation.
   void invalidateNeighbours() { force_rebuild_ = true; }
 
+  /// The state a checkpoint holds, between steps (after rk3Step).
+  FluidRestart restartState() const;
+  /// The state at the start of the last step (saveState()), for a failed run's last good state.
+  FluidRestart savedRestartState() const;
+  /// Replaces the fluid rows by `r` and rebuilds ghosts and neighbours exactly as they were
+  /// built before the checkpoint, so that the run continues bit-identically. The hull motions
+  /// of the checkpoint time must be set first.
+  void restore(const FluidRestart& r);
+
  private:
   void updatePressure();
   void prepare(bool allow_reorder);
   void rebuild(bool allow_reorder);
   void removeEscaped();
+  void pushOutOfHulls();
   bool hullsMovedTooFar() const;
 
   FluidParams prm_;

@@ -34,6 +34,10 @@ class NeighbourList {
   long builds() const { return builds_; }
   /// The skin of the last build [m].
   double skin() const { return skin_; }
+  /// Positions x of every row at the last build [m].
+  const std::vector<double>& builtX() const { return x_built_; }
+  /// Positions y of every row at the last build [m].
+  const std::vector<double>& builtY() const { return y_built_; }
 
  private:
   struct Level {

@@ -196,6 +196,7 @@ double WallSet::facingDistance(std::size_t k, double x, double y) const {
 bool WallSet::insideHull(int k, double x, double y) const {
   const Hull& hull = hulls_[static_cast<std::size_t>(k)];
   const Vec2 p = hull.motion.pose.toBody({x, y});
+  if (p.x * p.x + p.y * p.y > hull.radius * hull.radius) return false;  // bounding circle
   const auto& v = hull.polygon.vertices();
   bool inside = false;
   for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
@@ -205,6 +206,33 @@ bool WallSet::insideHull(int k, double x, double y) const {
     }
   }
   return inside;
+}
+
+bool WallSet::pushOutOfHull(int k, double& x, double& y, double& vx, double& vy) const {
+  if (!insideHull(k, x, y)) return false;
+  const Hull& hull = hulls_[static_cast<std::size_t>(k)];
+  const HullMotion& m = hull.motion;
+  const bodies::ClosestPoint cp = hull.polygon.closestPoint(m.pose.toBody({x, y}));
+  const Vec2 n = m.pose.rotate(cp.normal);  // outward, world axes
+  const Vec2 at = m.pose.toWorld(cp.point);
+  const double depth = std::max(0.0, -cp.signed_distance);
+  x = at.x + depth * n.x;
+  y = at.y + depth * n.y;
+  // Wall velocity at the contact point, V_M = V_G + ω × (M − G).
+  const double wx = m.vx - m.omega * (at.y - m.pose.y);
+  const double wy = m.vy + m.omega * (at.x - m.pose.x);
+  const double vn = (vx - wx) * n.x + (vy - wy) * n.y;
+  if (vn < 0.0) {
+    vx -= 2.0 * vn * n.x;
+    vy -= 2.0 * vn * n.y;
+  }
+  return true;
+}
+
+double WallSet::hullDepth(int k, double x, double y) const {
+  if (!insideHull(k, x, y)) return 0.0;
+  const Hull& hull = hulls_[static_cast<std::size_t>(k)];
+  return std::max(0.0, -hull.polygon.closestPoint(hull.motion.pose.toBody({x, y})).signed_distance);
 }
 
 }  // namespace slamsph::fluid

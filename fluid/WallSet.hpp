@@ -68,6 +68,13 @@ class WallSet {
   double hullRadius(int k) const { return hulls_[static_cast<std::size_t>(k)].radius; }
   /// True when (x, y) is inside hull k (crossing-number test on its world polygon).
   bool insideHull(int k, double x, double y) const;
+  /// How deep the point (x, y) lies inside hull k: its distance to the hull boundary when
+  /// inside, 0 outside [m].
+  double hullDepth(int k, double x, double y) const;
+  /// When (x, y) is inside hull k, mirrors the point across the tangent at the nearest hull
+  /// point (back into the fluid) and reflects the normal velocity relative to the wall,
+  /// (v − V_M)·n → |(v − V_M)·n|; returns whether it moved the particle.
+  bool pushOutOfHull(int k, double& x, double& y, double& vx, double& vy) const;
   /// True when the image (gx, gy) through primitive `first` (and `second` at a concave corner,
   /// else −1) lies where that primitive (or that corner) is the nearest part of its hull, inside
   /// the hull. Always true for fixed walls.

@@ -1,6 +1,7 @@
 /// @file test_cli_errors.cpp
 /// `slamsph check FILE [--set KEY=VALUE]` on each malformed case of tests/data/bad_cases: exit
-/// status 2 and `error: FILE:LINE: key 'KEY': MESSAGE` on stderr.
+/// status 2 and `error: FILE:LINE: key 'KEY': MESSAGE` on stderr; `slamsph run` on it: the
+/// same, and no output folder.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -57,6 +58,25 @@ TEST_P(CliBadCase, CheckExitsWithStatusTwoAndLocatedMessage) {
       << result.output;
   EXPECT_NE(result.output.find(bad.expected_message), std::string::npos) << command << "\n"
                                                                          << result.output;
+}
+
+// `run` loads (and so validates) the case before it creates the output folder: a bad case, the
+// bad CSV files and hull placements included, leaves no folder and no run.json behind.
+TEST_P(CliBadCase, RunExitsWithStatusTwoAndWritesNoOutput) {
+  const BadCaseFile& bad = GetParam();
+  const std::filesystem::path out =
+      std::filesystem::path(SLAMSPH_TEST_TMP) / "cli_errors_run" / bad.name;
+  std::filesystem::remove_all(out);
+  std::string command = shellQuoted(SLAMSPH_BIN) + " run " + shellQuoted(bad.path) + " --out " +
+                        shellQuoted(out.string()) + " --quiet";
+  for (const auto& override_text : bad.overrides)
+    command += " --set " + shellQuoted(override_text);
+  const CommandResult result = runCommand(command, bad.name + "_run");
+  EXPECT_EQ(result.exit_status, 2) << command << "\n" << result.output;
+  EXPECT_NE(result.output.find("error: " + bad.expectedPrefix()), std::string::npos)
+      << command << "\n"
+      << result.output;
+  EXPECT_FALSE(std::filesystem::exists(out)) << command << " created " << out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, CliBadCase, testing::ValuesIn(listBadCaseFiles(SLAMSPH_SOURCE_DIR)),

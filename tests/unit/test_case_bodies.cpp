@@ -34,6 +34,10 @@ x_max_m = 1.0
 y_max_m = 0.5
 )";
 
+/// A body left at its default place (0, 0) straddles the corner of the default tank; cases that
+/// keep the defaults have no tank.
+constexpr const char* kNoTank = "[tank]\nshape = \"none\"\n";
+
 TEST(CaseBodies, ValidCaseLoadsEveryBodyValue) {
   const CaseConfig c = loadCase(dataPath("valid_case.toml"), {});
   ASSERT_EQ(c.bodies.size(), 2u);
@@ -99,8 +103,9 @@ TEST(CaseBodies, ValidCaseLoadsEverySensorValue) {
 }
 
 TEST(CaseBodies, AbsentBodyKeysTakeTheStructDefaults) {
-  const CaseConfig c = parseCase(
-      std::string(kMinimalCase) + "[[body]]\n[[body]]\n[[sensor]]\ns_m = 0.0\n", "minimal", {});
+  const CaseConfig c =
+      parseCase(std::string(kMinimalCase) + kNoTank + "[[body]]\n[[body]]\n[[sensor]]\ns_m = 0.0\n",
+                "minimal", {});
   ASSERT_EQ(c.bodies.size(), 2u);
   BodyConfig expected;  // the defaults of CaseConfig.hpp
   expectSameBody(c.bodies[0], expected);
@@ -118,7 +123,7 @@ TEST(CaseBodies, CsvPathsAreResolvedAgainstTheCaseDirectory) {
   const std::filesystem::path dir = std::filesystem::path(SLAMSPH_TEST_TMP) / "case_paths";
   std::filesystem::create_directories(dir / "sub");
   std::ofstream(dir / "sub" / "v.csv") << "t_s,v_ms\n0.0,1.0\n";
-  const std::string body = "[[body]]\nmode = \"imposed\"\nvelocity_csv = ";
+  const std::string body = std::string(kNoTank) + "[[body]]\nmode = \"imposed\"\nvelocity_csv = ";
   // Relative to the case file's directory, not the working directory.
   const std::string case_path = (dir / "case.toml").string();
   const CaseConfig relative =
@@ -131,8 +136,9 @@ TEST(CaseBodies, CsvPathsAreResolvedAgainstTheCaseDirectory) {
       parseCase(std::string(kMinimalCase) + body + "\"" + expected + "\"\n", "elsewhere", {});
   EXPECT_EQ(absolute.bodies[0].velocity_csv, expected);
   // A missing file is only an error where it is used: a fixed body ignores velocity_csv.
-  const CaseConfig fixed = parseCase(
-      std::string(kMinimalCase) + "[[body]]\nvelocity_csv = \"absent.csv\"\n", case_path, {});
+  const CaseConfig fixed =
+      parseCase(std::string(kMinimalCase) + kNoTank + "[[body]]\nvelocity_csv = \"absent.csv\"\n",
+                case_path, {});
   EXPECT_EQ(fixed.bodies[0].velocity_csv, (dir / "absent.csv").lexically_normal().string());
 }
 
@@ -167,10 +173,64 @@ TEST(CaseBodies, ArrayKeysRejectWrongElementTypes) {
             "mode \"free\" needs at least one of \"x\", \"y\", \"theta\"");
 }
 
+/// The key of the CaseError that loading `text` gives ("" when it loads).
+std::string errorKey(const std::string& text) {
+  try {
+    parseCase(text, "placed", {});
+  } catch (const CaseError& error) {
+    return error.key();
+  }
+  return "";
+}
+
+TEST(CaseBodies, HullsStartInTheTankOrAboveItClearOfTheWalls) {
+  // Rectangle 1 m x 1 m (the default); the default wedge is 0.5 m wide and 0.294 m high.
+  const auto inRectangle = [](const std::string& body) {
+    return errorKey(std::string(kMinimalCase) + "[[body]]\n" + body);
+  };
+  EXPECT_EQ(inRectangle("x_m = 0.5\ny_m = 0.6\n"), "");
+  EXPECT_EQ(inRectangle("x_m = 0.26\ny_m = 0.01\n"), "");  // 1 cm off the left wall and bottom
+  EXPECT_EQ(inRectangle("x_m = 0.25\ny_m = 0.6\n"), "body[0].x_m");  // a knuckle on x = 0
+  EXPECT_EQ(inRectangle("x_m = 0.9\ny_m = 0.6\n"), "body[0].x_m");   // through x = 1
+  EXPECT_EQ(inRectangle("x_m = 0.5\ny_m = 0.0\n"), "body[0].y_m");   // keel on the bottom
+  EXPECT_EQ(inRectangle("x_m = -1.0\ny_m = 0.5\n"), "body[0].x_m");  // beside the tank
+  EXPECT_EQ(inRectangle("x_m = 0.5\ny_m = -1.0\n"), "body[0].y_m");  // below it
+  EXPECT_EQ(inRectangle("x_m = 0.5\ny_m = 1.01\n[body.hull]\nhalf_breadth_m = 2.0\n"), "");
+  // The heel turns the hull about its keel: at 60 deg its port side reaches 0.38 m left of it.
+  EXPECT_EQ(inRectangle("x_m = 0.2\ny_m = 0.3\nheel_deg = 60.0\n"), "body[0].x_m");
+  EXPECT_EQ(inRectangle("x_m = 0.8\ny_m = 0.3\nheel_deg = 60.0\n"), "");
+  // Half-disc basin of radius 1: inside it below y = 0, or anywhere above y = 0.
+  const auto inBasin = [](const std::string& body) {
+    return errorKey(
+        "[fluid]\nlayout = \"half_disc_polar\"\n[tank]\nshape = \"half_disc\"\n"
+        "radius_m = 1.0\n[[body]]\n" +
+        body + "[body.hull]\nshape = \"cylinder\"\n");
+  };
+  EXPECT_EQ(inBasin("y_m = -0.85\n"), "");
+  EXPECT_EQ(inBasin("x_m = 3.0\ny_m = 0.5\n"), "");
+  EXPECT_EQ(inBasin("y_m = -0.95\n"), "body[0].y_m");
+  EXPECT_EQ(inBasin("x_m = 2.0\ny_m = -0.5\n"), "body[0].x_m");  // outside, beside the basin
+  EXPECT_EQ(errorKey(std::string(kMinimalCase) + kNoTank + "[[body]]\nx_m = -5.0\n"), "");
+}
+
+TEST(CaseBodies, SensorsMustFitTheirHull) {
+  // The default wedge: perimeter 1.377 m, 0.294 m high.
+  const auto sensorKey = [](const std::string& sensor) {
+    return errorKey(std::string(kMinimalCase) + "[[body]]\nx_m = 0.5\ny_m = 0.6\n[[sensor]]\n" +
+                    sensor);
+  };
+  EXPECT_EQ(sensorKey("z_m = 0.29\nside = \"port\"\n"), "");
+  EXPECT_EQ(sensorKey("z_m = 0.3\nside = \"port\"\n"), "sensor[0].z_m");
+  EXPECT_EQ(sensorKey("s_m = 1.37\n"), "");
+  EXPECT_EQ(sensorKey("s_m = 1.38\n"), "sensor[0].s_m");
+  EXPECT_EQ(sensorKey("s_m = 0.1\nwidth_m = 0.7\n"), "sensor[0].width_m");
+}
+
 TEST(CaseBodies, ResolvedTomlOfABodyWithoutCogReadsBack) {
   CaseConfig config;
   config.fluid.blocks.push_back({0.0, 1.0, 0.0, 0.5});
-  config.bodies.emplace_back();  // cog_given false: cog_m must stay absent
+  config.tank.shape = TankShape::None;  // the body stays at (0, 0)
+  config.bodies.emplace_back();         // cog_given false: cog_m must stay absent
   config.bodies[0].dofs.clear();
   config.sensors.emplace_back();
   config.sensors[0].body = "body";

@@ -149,12 +149,12 @@ TEST(CaseLoader, MissingFileIsACaseError) {
 TEST(CaseLoader, OverridesReplaceFileValues) {
   const CaseConfig c =
       loadCase(dataPath("valid_case.toml"),
-               {"fluid.h0_m=0.02", "time.end_s = 2", "physics.gravity=true", "tank.shape=rectangle",
+               {"fluid.h0_m=0.02", "time.end_s = 2", "physics.gravity=true", "tank.shape=none",
                 "name=\"renamed\"", "run.threads=4", "fluid.c0_ms=70", "fluid.c0_ms=75.5"});
   EXPECT_EQ(c.fluid.h0_m, 0.02);
   EXPECT_EQ(c.time.end_s, 2.0);
   EXPECT_TRUE(c.physics.gravity);
-  EXPECT_EQ(c.tank.shape, TankShape::Rectangle);  // bare word taken as a string
+  EXPECT_EQ(c.tank.shape, TankShape::None);  // bare word taken as a string
   EXPECT_EQ(c.name, "renamed");
   EXPECT_EQ(c.run.threads, 4);
   EXPECT_EQ(c.fluid.c0_ms, 75.5);        // the later override wins

@@ -86,6 +86,22 @@ TEST(HullPolygon, RejectsInvalidPolygons) {
   EXPECT_EQ(rejection({{0, 0}, {1, 0}, {0, 1}}), "");
 }
 
+TEST(HullPolygon, ErrorsNameTheVerticesAtFault) {
+  const auto faultyVertices = [](std::vector<Vec2> v) {
+    try {
+      HullPolygon p(std::move(v));
+    } catch (const HullPolygonError& e) {
+      return e.vertices();
+    }
+    return std::vector<std::size_t>{999};
+  };
+  using Indices = std::vector<std::size_t>;
+  EXPECT_EQ(faultyVertices({{0, 0}, {1, 1}, {1, 0}, {0, 1}}), (Indices{0, 2}));  // bow tie
+  EXPECT_EQ(faultyVertices({{0, 0}, {1, 0}, {0, 1}, {0, 0}}), (Indices{0, 3}));  // edge 3 is null
+  EXPECT_EQ(faultyVertices({{0, 0}, {0, 1}, {1, 1}, {1, 0}}), Indices{});        // clockwise
+  EXPECT_EQ(faultyVertices({{0, 0}, {1, 0}}), Indices{});                        // too few
+}
+
 TEST(HullPolygon, NormalsAreUnitAndOutward) {
   for (const HullPolygon& poly : samplePolygons()) {
     const double eps = 1e-6 * norm(poly.boxMax() - poly.boxMin());
@@ -294,6 +310,14 @@ TEST(HullShapes, CsvErrorsNameFileAndLine) {
   EXPECT_NE(csvError(half).find(half + ":1:"), std::string::npos) << csvError(half);
   const std::string cw = writeScratch("clockwise.csv", "0,0\n0,1\n1,1\n1,0\n");
   EXPECT_EQ(csvError(cw), cw + ": hull polygon is clockwise");
+  // Polygon defects name the lines of the vertices at fault (comments and header counted).
+  const std::string bow_tie = writeScratch("bow_tie.csv", "x_m,y_m\n# c\n0,0\n1,1\n1,0\n0,1\n");
+  EXPECT_EQ(csvError(bow_tie),
+            bow_tie + ":3: hull polygon self-intersects at edges 0 and 2 (lines 3 and 5)");
+  const std::string twice = writeScratch("twice.csv", "0,0\n1,0\n1,0\n0,1\n");
+  EXPECT_EQ(csvError(twice).rfind(twice + ":2: hull polygon has a zero-length edge 1", 0), 0u)
+      << csvError(twice);
+  EXPECT_NE(csvError(twice).find("(lines 2 and 3)"), std::string::npos) << csvError(twice);
   const std::string missing = std::string(SLAMSPH_TEST_TMP) + "/hull_polygon/none.csv";
   EXPECT_NE(csvError(missing).find(missing), std::string::npos);
 }

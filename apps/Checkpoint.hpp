@@ -1,0 +1,54 @@
+#pragma once
+/// @file Checkpoint.hpp
+/// The full state of a run between two steps, in HDF5, from which `slamsph run --resume`
+/// continues bit-identically.
+///
+/// Layout of `checkpoint.h5`: root attributes `format` ("slamsph-checkpoint-1"), `case_toml`
+/// (the resolved case), the loop clock (`t_s`, `step`, `next_output_s`, `next_body_s`,
+/// `next_profile`, `last_written_s`, `particle_steps`, `wall_s`, `skipped_time_s`,
+/// `mach_steps`, `next_checkpoint_s`); group `/fluid` with float64 x, y, vx, vy, rho, h, mass,
+/// x_built, y_built, int64 id, float64 hull_pose_built (hulls × 3: x, y, θ) and attributes
+/// `builds_since_sort`, `removed`; group `/bodies` with float64 state (bodies × 6: x, y, θ, vx, vy,
+/// ω).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "coupling/BodyState.hpp"
+#include "fluid/FluidRestart.hpp"
+
+namespace slamsph::app {
+
+/// Bookkeeping of the time loop that the results depend on.
+struct RunClock {
+  double t = 0.0;                ///< simulated time [s]
+  long step = 0;                 ///< steps taken
+  double next_output = 0.0;      ///< time of the next fields snapshot [s]
+  double next_body = 0.0;        ///< time of the next bodies.csv row [s]
+  std::size_t next_profile = 0;  ///< index of the next pressure profile time
+  double last_written = 0.0;     ///< time of the last fields snapshot [s]
+  double particle_steps = 0.0;   ///< Σ fluid particles over steps (for the rate)
+  double wall_s = 0.0;           ///< wall time used so far, over every part of the run [s]
+  double skipped_time_s = 0.0;   ///< simulated time skipped by a ballistic start [s]
+  long mach_steps = 0;           ///< consecutive steps above the Mach limit
+  double next_checkpoint = 0.0;  ///< time of the next checkpoint by simulated time [s]
+};
+
+/// One checkpoint.
+struct Checkpoint {
+  std::string case_toml;                    ///< the resolved case the state belongs to
+  RunClock clock;                           ///< the time loop
+  fluid::FluidRestart fluid;                ///< fluid rows and list bookkeeping
+  std::vector<coupling::BodyState> bodies;  ///< body states, in body order
+};
+
+/// Writes `c` to `path` through `path.tmp` and a rename, so that `path` is always either the
+/// previous complete checkpoint or the new one. Throws std::runtime_error naming the path.
+void writeCheckpoint(const std::string& path, const Checkpoint& c);
+
+/// Reads a checkpoint written by writeCheckpoint. Throws std::runtime_error naming the path
+/// when the file is missing, unreadable or not a checkpoint.
+Checkpoint readCheckpoint(const std::string& path);
+
+}  // namespace slamsph::app

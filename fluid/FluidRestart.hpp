@@ -1,0 +1,38 @@
+#pragma once
+/// @file FluidRestart.hpp
+/// The part of the fluid state that a checkpoint must hold for a resumed run to continue
+/// bit-identically: the fluid rows in their current order and the neighbour-list bookkeeping.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "bodies/RigidPose.hpp"
+
+namespace slamsph::fluid {
+
+/// Fluid rows plus what the next steps read of the last neighbour-list build. Pressure and
+/// sound speed are not stored: they follow from ρ by the equation of state; ghosts follow from
+/// the fluid rows, the walls and the positions of the last build.
+struct FluidRestart {
+  std::vector<double> x;         ///< position x [m]
+  std::vector<double> y;         ///< position y [m]
+  std::vector<double> vx;        ///< velocity x [m/s]
+  std::vector<double> vy;        ///< velocity y [m/s]
+  std::vector<double> rho;       ///< density [kg/m^3]
+  std::vector<double> h;         ///< smoothing length [m]
+  std::vector<double> m;         ///< mass per unit length [kg/m]
+  std::vector<std::int64_t> id;  ///< permanent identifier
+  /// Fluid positions at the last list build, same rows (empty: a rebuild is due anyway).
+  std::vector<double> x_built;
+  std::vector<double> y_built;  ///< see x_built
+  /// Hull poses at the last list build, one per hull.
+  std::vector<bodies::Pose2> hull_pose_built;
+  long builds_since_sort = 0;  ///< list builds since the last reordering by cell
+  std::size_t removed = 0;     ///< fluid particles removed so far
+
+  /// Number of fluid rows.
+  std::size_t size() const { return x.size(); }
+};
+
+}  // namespace slamsph::fluid

@@ -1,0 +1,171 @@
+/// Nothing lost (issue 7): a run killed with SIGKILL and resumed from its newest checkpoint, and
+/// a run stopped by SIGINT and resumed, give the bit-identical bodies.csv and fields.h5 of an
+/// uninterrupted run; a checkpoint file is never left half-written.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/Checkpoint.hpp"
+#include "apps/FieldWriter.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The coarse free drop (DART in the loop, ghosts on a moving hull, sensors): 40 steps after a
+/// ballistic start, a checkpoint and a snapshot every 0.5 ms.
+std::vector<std::string> runArgs(const std::string& out) {
+  return {SLAMSPH_BIN,
+          "run",
+          std::string(SLAMSPH_SOURCE_DIR) + "/cases/zhao_wedge_drop_1dof.toml",
+          "--quiet",
+          "--threads",
+          "2",
+          "--out",
+          out,
+          "--set",
+          "fluid.h0_m=0.008",
+          "--set",
+          "time.end_s=0.6300",
+          "--set",
+          "output.fields_every_s=0.0005",
+          "--set",
+          "output.checkpoint_every_s=0.0005"};
+}
+
+std::string tmpDir(const std::string& name) {
+  const std::string out = std::string(SLAMSPH_TEST_TMP) + "/resume_" + name;
+  fs::remove_all(out);
+  return out;
+}
+
+pid_t spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  return pid;
+}
+
+/// Exit status of the child, or 128 + signal when a signal ended it.
+int waitFor(pid_t pid) {
+  int status = 0;
+  EXPECT_EQ(waitpid(pid, &status, 0), pid);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int runToEnd(const std::vector<std::string>& args) {
+  return waitFor(spawn(args));
+}
+
+/// Waits until `path` exists (or the child has ended); true when it appeared.
+bool waitForFile(const std::string& path, pid_t child) {
+  for (int k = 0; k < 120000; ++k) {
+    if (fs::exists(path)) return true;
+    int status = 0;
+    if (waitpid(child, &status, WNOHANG) == child) return fs::exists(path);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Every snapshot of a and b has the same time and bit-identical datasets.
+void expectSameFields(const std::string& a, const std::string& b) {
+  const auto snaps = slamsph::app::listSnapshots(a + "/fields.h5");
+  const auto snaps_b = slamsph::app::listSnapshots(b + "/fields.h5");
+  ASSERT_EQ(snaps.size(), snaps_b.size());
+  ASSERT_GE(snaps.size(), 4u);
+  for (std::size_t s = 0; s < snaps.size(); ++s) {
+    EXPECT_EQ(slamsph::app::snapshotTime(a + "/fields.h5", snaps[s]),
+              slamsph::app::snapshotTime(b + "/fields.h5", snaps_b[s]));
+  }
+  // The last snapshot (after the resume) field by field, bit for bit.
+  for (const char* name : {"x", "y", "vx", "vy", "rho", "p", "h", "mass"}) {
+    const auto da = slamsph::app::readDoubleDataset(a + "/fields.h5", snaps.back(), name);
+    const auto db = slamsph::app::readDoubleDataset(b + "/fields.h5", snaps_b.back(), name);
+    ASSERT_EQ(da.size(), db.size());
+    for (std::size_t k = 0; k < da.size(); ++k)
+      ASSERT_EQ(da[k], db[k]) << name << "[" << k << "]";
+  }
+}
+
+std::string status(const std::string& out) {
+  const std::string json = readText(out + "/run.json");
+  const std::size_t at = json.find("\"status\": \"");
+  return at == std::string::npos ? "" : json.substr(at + 11, json.find('"', at + 11) - at - 11);
+}
+
+class Resume : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    reference_ = new std::string(tmpDir("reference"));
+    ASSERT_EQ(runToEnd(runArgs(*reference_)), 0);
+    ASSERT_EQ(status(*reference_), "completed");
+  }
+  static void TearDownTestSuite() { delete reference_; }
+  static std::string* reference_;
+};
+std::string* Resume::reference_ = nullptr;
+
+TEST_F(Resume, SigkillThenResumeGivesTheUninterruptedResults) {
+  const std::string out = tmpDir("killed");
+  const pid_t child = spawn(runArgs(out));
+  ASSERT_TRUE(waitForFile(out + "/checkpoint.h5", child));
+  kill(child, SIGKILL);
+  waitFor(child);
+  ASSERT_EQ(status(out), "running") << "the run finished before it could be killed";
+  const slamsph::app::Checkpoint c = slamsph::app::readCheckpoint(out + "/checkpoint.h5");
+  EXPECT_GT(c.clock.step, 0);
+  EXPECT_FALSE(fs::exists(out + "/checkpoint.h5.tmp") && c.clock.step == 0);
+
+  ASSERT_EQ(runToEnd({SLAMSPH_BIN, "run", "--resume", out, "--quiet", "--threads", "1"}), 0);
+  EXPECT_EQ(status(out), "completed");
+  EXPECT_EQ(readText(out + "/bodies.csv"), readText(*reference_ + "/bodies.csv"));
+  EXPECT_EQ(readText(out + "/sensors.csv"), readText(*reference_ + "/sensors.csv"));
+  expectSameFields(*reference_, out);
+}
+
+TEST_F(Resume, SigintWritesACheckpointAndResumes) {
+  const std::string out = tmpDir("sigint");
+  const pid_t child = spawn(runArgs(out));
+  ASSERT_TRUE(waitForFile(out + "/bodies.csv", child));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(child, SIGINT);
+  ASSERT_EQ(waitFor(child), 128 + SIGINT) << "the run should stop cleanly with status 130";
+  EXPECT_EQ(status(out), "interrupted");
+  ASSERT_TRUE(fs::exists(out + "/checkpoint.h5"));
+
+  ASSERT_EQ(runToEnd({SLAMSPH_BIN, "run", "--resume", out, "--quiet"}), 0);
+  EXPECT_EQ(status(out), "completed");
+  EXPECT_EQ(readText(out + "/bodies.csv"), readText(*reference_ + "/bodies.csv"));
+  expectSameFields(*reference_, out);
+}
+
+TEST(ResumeErrors, ResumeWithoutACheckpointIsABadInput) {
+  const std::string out = tmpDir("none");
+  fs::create_directories(out);
+  EXPECT_EQ(runToEnd({SLAMSPH_BIN, "run", "--resume", out, "--quiet"}), 2);
+}
+
+}  // namespace
