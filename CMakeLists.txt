@@ -12,7 +12,6 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(SLAMSPH_NATIVE "Tune the fluid for the build machine (-march=native; +40% pair rate)" ON)
-option(SLAMSPH_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -15,12 +15,14 @@
 #include "apps/BodyOutputs.hpp"
 #include "apps/CaseLoader.hpp"
 #include "apps/Checkpoint.hpp"
+#include "apps/CsvWriter.hpp"
 #include "apps/FieldWriter.hpp"
 #include "apps/RunReport.hpp"
 #include "apps/SceneBuilder.hpp"
 #include "apps/SignalGuard.hpp"
 #include "apps/TerminalProgress.hpp"
 #include "apps/Version.hpp"
+#include "fluid/EnergyBudget.hpp"
 #include "fluid/HealthCheck.hpp"
 #include "fluid/Rk3Ssp.hpp"
 
@@ -155,10 +157,20 @@ RunOutcome Simulation::run(const RunOptions& opt) {
   FieldWriter fields(opt.out_dir,
                      opt.resume ? FieldWriter::Mode::Append : FieldWriter::Mode::Truncate);
   BodyOutputs body_out(cfg_, opt.out_dir, system_->bodies(), mode);
+  CsvWriter energy_csv((out / "energy.csv").string(),
+                       {"t", "kinetic_J", "potential_J", "compressive_J", "total_J", "mass_kg"},
+                       mode);
   if (opt.resume) {
     fields.dropSnapshotsAfter(clk.t);
     body_out.dropRowsAfter(clk.t);
+    energy_csv.dropRowsAfter(clk.t);
   }
+  auto writeFields = [&]() {
+    fields.write(clk.t, fieldView(fluid_.particles()));
+    clk.last_written = clk.t;
+    const fluid::EnergyBudget e = fluid::energyBudget(fluid_.particles(), fluid_.eos(), gravity());
+    energy_csv.row({clk.t, e.kinetic, e.potential, e.compressive, e.total(), e.mass});
+  };
   const bool has_bodies = !system_->bodies().empty();
   const double body_every = cfg_.output.bodies_every_s;
   const auto& profile_times = cfg_.output.profile_times_s;
@@ -195,8 +207,7 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     clk.next_output = every > 0.0 ? (std::floor(clk.t / every) + 1.0) * every : cfg_.time.end_s;
     clk.next_checkpoint = ck_every > 0.0 ? (std::floor(clk.t / ck_every) + 1.0) * ck_every : 0.0;
     system_->beginStep();
-    fields.write(clk.t, fieldView(fluid_.particles()));
-    clk.last_written = clk.t;
+    writeFields();
     bodyOutputs();
   }
   fig.skipped_time_s = clk.skipped_time_s;
@@ -258,8 +269,7 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     bodyOutputs();
     const double wall = wallNow();
     if (clk.t >= clk.next_output || clk.t >= cfg_.time.end_s) {
-      fields.write(clk.t, fieldView(fluid_.particles()));
-      clk.last_written = clk.t;
+      writeFields();
       clk.next_output = every > 0.0 ? clk.next_output + every : cfg_.time.end_s;
       fill(wall);
       report.write();
@@ -286,7 +296,7 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     progress.update({clk.t, cfg_.time.end_s, clk.step, fluid_.particles().fluidCount(), wall,
                      wall > 0.0 ? clk.particle_steps / wall : 0.0});
   }
-  if (clk.t != clk.last_written) fields.write(clk.t, fieldView(fluid_.particles()));
+  if (clk.t != clk.last_written) writeFields();
   finish(RunStatus::Completed,
          clk.t >= cfg_.time.end_s ? "reached the end time" : "reached time.max_steps");
   const double wall = wallNow();

@@ -17,3 +17,14 @@ foreach(label unit integration regression stability)
     gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()
+
+# libFuzzer over the case loader (tests/fuzz/, docs/fuzzing.md): builds its own clang project in
+# <build>/fuzz, then fuzzes for 60 s; fails on any crash, hang or sanitizer report.
+find_program(SLAMSPH_CLANGXX clang++)
+if(SLAMSPH_CLANGXX)
+  add_test(NAME fuzz_case_loader COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz-case-loader 60)
+  set_tests_properties(fuzz_case_loader PROPERTIES LABELS integration TIMEOUT 600 ENVIRONMENT
+                       "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz;FUZZ_CXX=${SLAMSPH_CLANGXX}")
+else()
+  message(WARNING "clang++ not found: the fuzz_case_loader test is left out (scripts/install-deps)")
+endif()
