@@ -148,7 +148,7 @@ TimeConfig readTime(TableReader reader) {
   TimeConfig time;
   readPositive(reader, "end_s", time.end_s);
   if (reader.read("cfl", time.cfl)) {
-    reader.expect(time.cfl > 0.0 && time.cfl <= 1.0, "cfl", "a number in (0, 1]");
+    reader.expect(time.cfl > 0.0 && time.cfl <= 3.0, "cfl", "a number in (0, 3]");
   }
   readPositive(reader, "dt_max_s", time.dt_max_s);
   readNonNegative(reader, "max_steps", time.max_steps);

@@ -75,6 +75,7 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     h5::writeDoubleAttribute(fl.get(), "builds_since_sort",
                              static_cast<double>(f.builds_since_sort), fw);
     h5::writeDoubleAttribute(fl.get(), "removed", static_cast<double>(f.removed), fw);
+    h5::writeDoubleAttribute(fl.get(), "removed_mass", f.removed_mass, fw);
     h5::Handle bo = h5::checked(
         H5Gcreate2(file.get(), "bodies", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, what);
     std::vector<double> states;
@@ -120,6 +121,7 @@ Checkpoint readCheckpoint(const std::string& path) {
   f.builds_since_sort =
       static_cast<long>(h5::readDoubleAttribute(fl.get(), "builds_since_sort", fw));
   f.removed = static_cast<std::size_t>(h5::readDoubleAttribute(fl.get(), "removed", fw));
+  f.removed_mass = h5::readDoubleAttribute(fl.get(), "removed_mass", fw);
   const std::size_t n = f.x.size();
   if (f.y.size() != n || f.vx.size() != n || f.vy.size() != n || f.rho.size() != n ||
       f.h.size() != n || f.m.size() != n || f.id.size() != n ||

@@ -8,8 +8,8 @@
 /// `next_profile`, `last_written_s`, `particle_steps`, `wall_s`, `skipped_time_s`,
 /// `mach_steps`, `next_checkpoint_s`); group `/fluid` with float64 x, y, vx, vy, rho, h, mass,
 /// x_built, y_built, int64 id, float64 hull_pose_built (hulls × 3: x, y, θ) and attributes
-/// `builds_since_sort`, `removed`; group `/bodies` with float64 state (bodies × 6: x, y, θ, vx, vy,
-/// ω).
+/// `builds_since_sort`, `removed`, `removed_mass`; group `/bodies` with float64 state (bodies × 6:
+/// x, y, θ, vx, vy, ω).
 
 #include <cstddef>
 #include <string>

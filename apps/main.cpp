@@ -129,6 +129,12 @@ int check(const CommandLine& cl) {
                  "flow will not stay weakly compressible (Mach > 0.1)\n",
                  cfg.fluid.c0_ms, u);
   }
+  if (cfg.time.cfl > 1.0) {
+    std::fprintf(stderr,
+                 "warning: time.cfl = %g is above 1: the RK3 step (15) is expected to be unstable "
+                 "(Oger et al. 2006 use 0.23)\n",
+                 cfg.time.cfl);
+  }
   return 0;
 }
 

@@ -30,6 +30,7 @@ struct FluidRestart {
   std::vector<bodies::Pose2> hull_pose_built;
   long builds_since_sort = 0;  ///< list builds since the last reordering by cell
   std::size_t removed = 0;     ///< fluid particles removed so far
+  double removed_mass = 0.0;   ///< their mass [kg/m]
 
   /// Number of fluid rows.
   std::size_t size() const { return x.size(); }

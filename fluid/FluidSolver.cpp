@@ -36,6 +36,10 @@ void FluidSolver::removeEscaped() {
   }
   if (keep.size() == n) return;
   counters_.removed += n - keep.size();
+  double kept_mass = 0.0, all_mass = 0.0;
+  for (std::size_t i = 0; i < n; ++i) all_mass += ps_.m[i];
+  for (std::size_t i : keep) kept_mass += ps_.m[i];
+  counters_.removed_mass += all_mass - kept_mass;
   ps_.permuteFluid(keep);
   force_rebuild_ = true;
 }
@@ -267,6 +271,7 @@ FluidRestart FluidSolver::restartState() const {
   }
   r.builds_since_sort = nl_.builds() - last_sort_build_;
   r.removed = counters_.removed;
+  r.removed_mass = counters_.removed_mass;
   return r;
 }
 
@@ -290,6 +295,7 @@ void FluidSolver::restore(const FluidRestart& r) {
   }
   ps_ = std::move(ps);
   counters_.removed = r.removed;
+  counters_.removed_mass = r.removed_mass;
   updatePressure();
   const bool exact = r.x_built.size() == n && r.hull_pose_built.size() == walls_.hullCount();
   if (exact) {

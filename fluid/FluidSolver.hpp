@@ -49,6 +49,7 @@ struct FluidCounters {
   double particle_evaluations = 0.0;  ///< Σ fluid particles over evaluations
   double pair_entries = 0.0;          ///< Σ Verlet entries over evaluations
   std::size_t removed = 0;            ///< fluid particles removed (left the domain)
+  double removed_mass = 0.0;          ///< their mass [kg/m]
   std::size_t pushed_out = 0;         ///< times a particle was put back out of a hull
 };
 

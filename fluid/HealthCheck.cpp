@@ -18,7 +18,8 @@ std::string HealthReport::describe() const {
       out << "non-finite state of particle id " << id;
       break;
     case Cause::DensityOutOfRange:
-      out << "density " << rho << " kg/m^3 of particle id " << id << " is outside the band";
+      out << "density " << rho << " kg/m^3 of particle id " << id << " is outside the band ["
+          << rho_min << ", " << rho_max << "] kg/m^3 (run.density_min_ratio, _max_ratio)";
       break;
     case Cause::InsideHull:
       out << "fluid particle id " << id << " is " << depth << " m (" << depth / h
@@ -52,6 +53,8 @@ HealthReport checkHealth(const FluidSolver& fluid, const HealthLimits& limits) {
     }
   }
   HealthReport r;
+  r.rho_min = limits.rho_min;
+  r.rho_max = limits.rho_max;
   std::size_t row = none;
   if (bad_finite != none) {
     r.cause = HealthReport::Cause::NonFinite;

@@ -38,6 +38,8 @@ struct HealthReport {
   int hull = -1;              ///< the hull it is inside (InsideHull)
   double depth = 0.0;         ///< how deep inside the hull (InsideHull) [m]
   double h = 0.0;             ///< its smoothing length [m]
+  double rho_min = 0.0;       ///< the density band checked [kg/m^3]
+  double rho_max = 0.0;       ///< see rho_min
 
   /// True when nothing was found.
   bool ok() const { return cause == Cause::None; }
