@@ -37,8 +37,10 @@ void FluidSolver::removeEscaped() {
   if (keep.size() == n) return;
   counters_.removed += n - keep.size();
   double kept_mass = 0.0, all_mass = 0.0;
-  for (std::size_t i = 0; i < n; ++i) all_mass += ps_.m[i];
-  for (std::size_t i : keep) kept_mass += ps_.m[i];
+  for (std::size_t i = 0; i < n; ++i)
+    all_mass += ps_.m[i];
+  for (std::size_t i : keep)
+    kept_mass += ps_.m[i];
   counters_.removed_mass += all_mass - kept_mass;
   ps_.permuteFluid(keep);
   force_rebuild_ = true;
@@ -160,26 +162,26 @@ void FluidSolver::evaluateRates(double /*t*/) {
   drho_.resize(n);
   ax_.resize(n);
   ay_.resize(n);
-  // Per-row factors, so that the pair loop divides as little as possible.
+  // Per-row factors (the pair loop divides as little as possible), packed per row so that a
+  // neighbour is one or two cache lines.
   const std::size_t rows = ps_.size();
-  inv_h_.resize(rows);
-  pr2_.resize(rows);
-  vol_.resize(rows);
+  rows_.resize(rows);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < rows; ++k) {
     const double inv_rho = 1.0 / ps_.rho[k];
-    inv_h_[k] = 1.0 / ps_.h[k];
-    pr2_[k] = ps_.p[k] * inv_rho * inv_rho;
-    vol_[k] = ps_.m[k] * inv_rho;
+    rows_[k] = {ps_.x[k], ps_.y[k],       ps_.vx[k],          ps_.vy[k],
+                ps_.h[k], 1.0 / ps_.h[k], ps_.m[k],           ps_.p[k] * inv_rho * inv_rho,
+                ps_.c[k], ps_.rho[k],     ps_.m[k] * inv_rho, 0.0};
   }
-  const WcsphInputs in{ps_.x.data(),   ps_.y.data(),
-                       ps_.vx.data(),  ps_.vy.data(),
-                       ps_.rho.data(), ps_.p.data(),
-                       ps_.c.data(),   ps_.h.data(),
-                       ps_.m.data(),   inv_h_.data(),
-                       pr2_.data(),    vol_.data(),
-                       prm_.alpha,     prm_.delta * prm_.eos.c0,
-                       prm_.gravity};
+  WcsphInputs in{ps_.x.data(),   ps_.y.data(),
+                 ps_.vx.data(),  ps_.vy.data(),
+                 ps_.rho.data(), ps_.p.data(),
+                 ps_.c.data(),   ps_.h.data(),
+                 ps_.m.data(),   nullptr,
+                 nullptr,        nullptr,
+                 prm_.alpha,     prm_.delta * prm_.eos.c0,
+                 prm_.gravity};
+  in.rows = rows_.data();
   const WcsphRates out{drho_.data(), ax_.data(), ay_.data()};
   const bool visc = prm_.alpha > 0.0, diff = prm_.delta > 0.0;
   if (visc && diff)

@@ -11,6 +11,7 @@
 #include "fluid/ParticleSet.hpp"
 #include "fluid/TaitEos.hpp"
 #include "fluid/WallSet.hpp"
+#include "fluid/WcsphEvaluator.hpp"
 
 namespace slamsph::fluid {
 
@@ -131,7 +132,7 @@ class FluidSolver {
   NeighbourList nl_;
   std::vector<double> drho_, ax_, ay_;
   std::vector<double> x0_, y0_, vx0_, vy0_, rho0_;
-  std::vector<double> inv_h_, pr2_, vol_;  // per-row factors of the pair loop
+  std::vector<PairRow> rows_;  // per-row data of the pair loop, packed
   FluidCounters counters_;
   GhostOptions ghost_opt_;
   std::vector<bodies::Pose2> hull_pose_built_;  // hull poses at the last list build

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <omp.h>
+
 namespace slamsph::fluid {
 
 template <class Visit>
@@ -56,21 +58,31 @@ void NeighbourList::build(const ParticleSet& ps, double skin) {
     lv.grid.build(ps.x, ps.y, lv.members, 2.0 * lv.h_max + skin_);
   }
 
-  // Two passes, count then fill, so the list order is fixed whatever the thread count.
+  // One pass: each thread fills the rows of its static block into its own buffer; the blocks
+  // are then concatenated in row order, so the list is the same whatever the thread count.
   offsets_.assign(n_fluid + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n_fluid; ++i) {
-    std::uint32_t count = 0;
-    visitCandidates(ps, static_cast<std::uint32_t>(i), [&count](std::uint32_t) { ++count; });
-    offsets_[i + 1] = count;
+  std::vector<std::vector<std::uint32_t>>& parts = parts_;  // kept: no allocation once warm
+#pragma omp parallel
+  {
+#pragma omp single
+    parts.resize(static_cast<std::size_t>(omp_get_num_threads()));
+    std::vector<std::uint32_t>& mine = parts[static_cast<std::size_t>(omp_get_thread_num())];
+    mine.clear();
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n_fluid; ++i) {
+      const std::size_t before = mine.size();
+      visitCandidates(ps, static_cast<std::uint32_t>(i),
+                      [&mine](std::uint32_t j) { mine.push_back(j); });
+      offsets_[i + 1] = static_cast<std::uint32_t>(mine.size() - before);
+    }
   }
   for (std::size_t i = 0; i < n_fluid; ++i)
     offsets_[i + 1] += offsets_[i];
   nbr_.resize(offsets_[n_fluid]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n_fluid; ++i) {
-    std::uint32_t at = offsets_[i];
-    visitCandidates(ps, static_cast<std::uint32_t>(i), [&](std::uint32_t j) { nbr_[at++] = j; });
+  std::size_t at = 0;
+  for (const auto& part : parts) {
+    std::copy(part.begin(), part.end(), nbr_.begin() + static_cast<std::ptrdiff_t>(at));
+    at += part.size();
   }
   x_built_ = ps.x;
   y_built_ = ps.y;

@@ -52,6 +52,7 @@ class NeighbourList {
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> nbr_;
   std::vector<double> x_built_, y_built_;
+  std::vector<std::vector<std::uint32_t>> parts_;  // per-thread rows of the last build
   double skin_ = 0.0;
   long builds_ = 0;
 };

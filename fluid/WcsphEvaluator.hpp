@@ -10,6 +10,21 @@
 
 namespace slamsph::fluid {
 
+/// Everything the pair terms read of a neighbour j, packed in one record (two cache lines at
+/// most) so that a neighbour costs one or two memory accesses instead of one per array.
+struct alignas(32) PairRow {
+  double x, y;    ///< position [m]
+  double vx, vy;  ///< velocity [m/s]
+  double h;       ///< smoothing length [m]
+  double inv_h;   ///< 1/h [1/m]
+  double m;       ///< mass [kg/m]
+  double pr2;     ///< P/ρ² [Pa m^6/kg^2]
+  double c;       ///< sound speed [m/s]
+  double rho;     ///< density [kg/m^3]
+  double vol;     ///< m/ρ [m^2]
+  double pad;     ///< (alignment)
+};
+
 /// Read-only particle arrays and coefficients the pair terms need.
 struct WcsphInputs {
   const double* x;                ///< positions [m]
@@ -27,6 +42,7 @@ struct WcsphInputs {
   double alpha = 0.0;             ///< Monaghan viscosity α, Oger et al. 2006 (14)
   double delta_c0 = 0.0;  ///< δ·c0 of the Molteni & Colagrossi 2009 density diffusion [m/s]
   double gravity = 0.0;   ///< |g| along −y [m/s^2]
+  const PairRow* rows = nullptr;  ///< the same data packed per row (read by WcsphEvaluator)
 };
 
 /// Output rate arrays (fluid rows).
@@ -71,45 +87,47 @@ struct WcsphEvaluator {
 
   /// Loads row i.
   Acc begin(std::size_t i) const {
+    const PairRow& r = in.rows[i];
     Acc a;
-    a.xi = in.x[i];
-    a.yi = in.y[i];
-    a.vxi = in.vx[i];
-    a.vyi = in.vy[i];
-    a.rhoi = in.rho[i];
-    a.pri = in.pr2[i];
-    a.ci = in.c[i];
-    a.hi = in.h[i];
-    a.inv_hi = in.inv_h[i];
+    a.xi = r.x;
+    a.yi = r.y;
+    a.vxi = r.vx;
+    a.vyi = r.vy;
+    a.rhoi = r.rho;
+    a.pri = r.pr2;
+    a.ci = r.c;
+    a.hi = r.h;
+    a.inv_hi = r.inv_h;
     return a;
   }
 
   /// Adds the contribution of neighbour j to row i.
   void pair(std::size_t, std::size_t j, Acc& a) const {
-    const double dx = a.xi - in.x[j], dy = a.yi - in.y[j];
+    const PairRow& rj = in.rows[j];
+    const double dx = a.xi - rj.x, dy = a.yi - rj.y;
     const double r2 = dx * dx + dy * dy;
-    const double hj = in.h[j];
+    const double hj = rj.h;
     const double hmax = std::max(a.hi, hj);
     if (r2 >= 4.0 * hmax * hmax) return;
     const double inv_r = 1.0 / std::sqrt(r2);
     const double r = r2 * inv_r;
     const double fi = CubicSplineKernel::gradFactor(r, inv_r, a.inv_hi);
-    const double fj = hj == a.hi ? fi : CubicSplineKernel::gradFactor(r, inv_r, in.inv_h[j]);
-    const double mj = in.m[j];
-    const double dvx = a.vxi - in.vx[j], dvy = a.vyi - in.vy[j];
+    const double fj = hj == a.hi ? fi : CubicSplineKernel::gradFactor(r, inv_r, rj.inv_h);
+    const double mj = rj.m;
+    const double dvx = a.vxi - rj.vx, dvy = a.vyi - rj.vy;
     const double vdotr = dvx * dx + dvy * dy;
     // Continuity (18), gather form: dρ_i/dt = Σ m_j (v_i − v_j)·∇W(x_ij, h_i).
     a.drho += mj * vdotr * fi;
     // Momentum (26): −Σ m_j (P_i/ρ_i² ∇W(x_ij, h_i) + P_j/ρ_j² ∇W(x_ij, h_j)) + viscosity (14).
-    const double coef = momentumCoefficient<kViscosity>(
-        a.pri, fi, in.pr2[j], fj, vdotr, r2, a.hi, hj, a.ci, in.c[j], a.rhoi, in.rho[j], in.alpha);
+    const double coef = momentumCoefficient<kViscosity>(a.pri, fi, rj.pr2, fj, vdotr, r2, a.hi, hj,
+                                                        a.ci, rj.c, a.rhoi, rj.rho, in.alpha);
     a.ax -= mj * coef * dx;
     a.ay -= mj * coef * dy;
     if constexpr (kDiffusion) {
       // Molteni & Colagrossi 2009: 2δ h c0 Σ (ρ_j − ρ_i) (x_ji·∇_iW)/(r² + 0.01h²) V_j.
       const double hb = 0.5 * (a.hi + hj);
-      a.drho += 2.0 * in.delta_c0 * hb * (in.rho[j] - a.rhoi) * (-fi * r2) / (r2 + 0.01 * hb * hb) *
-                in.vol[j];
+      a.drho +=
+          2.0 * in.delta_c0 * hb * (rj.rho - a.rhoi) * (-fi * r2) / (r2 + 0.01 * hb * hb) * rj.vol;
     }
   }
 
