@@ -26,13 +26,18 @@ struct CubicSplineKernel {
     return 0.0;
   }
 
-  /// gradFactor() from r, 1/r and 1/h, without a division (the pair loop's form).
-  static double gradFactor(double r, double inv_r, double inv_h) {
+  /// The factor σ/h² of gradFactor(), 10/(7π h⁴), for gradFactor(r, inv_r, h, inv_h, s).
+  static double gradScale(double inv_h) {
+    return 10.0 / (7.0 * std::numbers::pi) * (inv_h * inv_h) * (inv_h * inv_h);
+  }
+
+  /// gradFactor() from r, 1/r, h, 1/h and s = gradScale(1/h), without a division (the pair
+  /// loop's form, with the per-particle factors precomputed).
+  static double gradFactor(double r, double inv_r, double h, double inv_h, double s) {
     const double q = r * inv_h;
-    const double s = 10.0 / (7.0 * std::numbers::pi) * (inv_h * inv_h) * (inv_h * inv_h);
     if (q < 1.0) return s * (-3.0 + 2.25 * q);
     const double t = 2.0 - q;
-    return q < 2.0 ? -s * 0.75 * t * t * inv_r / inv_h : 0.0;
+    return q < 2.0 ? -s * 0.75 * t * t * inv_r * h : 0.0;
   }
 
   /// (dW/dr)/r, so that ∇_i W(x_i − x_j, h) = gradFactor(r, h)·(x_i − x_j); finite at r = 0.

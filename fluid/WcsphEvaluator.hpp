@@ -22,7 +22,7 @@ struct alignas(32) PairRow {
   double c;       ///< sound speed [m/s]
   double rho;     ///< density [kg/m^3]
   double vol;     ///< m/ρ [m^2]
-  double pad;     ///< (alignment)
+  double kscale;  ///< CubicSplineKernel::gradScale(1/h) [1/m^4]
 };
 
 /// Read-only particle arrays and coefficients the pair terms need.
@@ -82,7 +82,7 @@ struct WcsphEvaluator {
   /// Per-row accumulator.
   struct Acc {
     double drho = 0.0, ax = 0.0, ay = 0.0;
-    double xi, yi, vxi, vyi, rhoi, pri, ci, hi, inv_hi;
+    double xi, yi, vxi, vyi, rhoi, pri, ci, hi, inv_hi, si;
   };
 
   /// Loads row i.
@@ -98,6 +98,7 @@ struct WcsphEvaluator {
     a.ci = r.c;
     a.hi = r.h;
     a.inv_hi = r.inv_h;
+    a.si = r.kscale;
     return a;
   }
 
@@ -111,8 +112,9 @@ struct WcsphEvaluator {
     if (r2 >= 4.0 * hmax * hmax) return;
     const double inv_r = 1.0 / std::sqrt(r2);
     const double r = r2 * inv_r;
-    const double fi = CubicSplineKernel::gradFactor(r, inv_r, a.inv_hi);
-    const double fj = hj == a.hi ? fi : CubicSplineKernel::gradFactor(r, inv_r, rj.inv_h);
+    const double fi = CubicSplineKernel::gradFactor(r, inv_r, a.hi, a.inv_hi, a.si);
+    const double fj =
+        hj == a.hi ? fi : CubicSplineKernel::gradFactor(r, inv_r, hj, rj.inv_h, rj.kscale);
     const double mj = rj.m;
     const double dvx = a.vxi - rj.vx, dvy = a.vyi - rj.vy;
     const double vdotr = dvx * dx + dvy * dy;
