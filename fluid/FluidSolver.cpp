@@ -170,9 +170,9 @@ void FluidSolver::evaluateRates(double /*t*/) {
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < rows; ++k) {
     const double inv_rho = 1.0 / ps_.rho[k], inv_h = 1.0 / ps_.h[k];
-    rows_[k] = {ps_.x[k], ps_.y[k], ps_.vx[k], ps_.vy[k], ps_.h[k], inv_h, ps_.m[k],
-                ps_.p[k] * inv_rho * inv_rho, ps_.c[k], ps_.rho[k], ps_.m[k] * inv_rho,
-                CubicSplineKernel::gradScale(inv_h)};
+    rows_[k] = {ps_.x[k], ps_.y[k],   ps_.vx[k],          ps_.vy[k],
+                ps_.h[k], inv_h,      ps_.m[k],           ps_.p[k] * inv_rho * inv_rho,
+                ps_.c[k], ps_.rho[k], ps_.m[k] * inv_rho, CubicSplineKernel::gradScale(inv_h)};
   }
   WcsphInputs in{ps_.x.data(),   ps_.y.data(),
                  ps_.vx.data(),  ps_.vy.data(),

@@ -55,20 +55,30 @@ struct WcsphRates {
 /// Momentum coefficient of one pair: (P_i/ρ_i²)·F_i + (P_j/ρ_j²)·F_j plus, when the pair
 /// approaches, Monaghan's Π_ij (14) with the pair means of h, c, ρ (ε = 0.01) and the mean
 /// kernel gradient. The acceleration of i due to j is −m_j·coef·(x_i − x_j), antisymmetric.
+/// `inv_den` is 1/(r² + 0.01·h̄²), h̄ = (h_i + h_j)/2, which the density diffusion shares.
 template <bool kViscosity>
 inline double momentumCoefficient(double pri, double fi, double prj, double fj, double vdotr,
-                                  double r2, double hi, double hj, double ci, double cj,
-                                  double rhoi, double rhoj, double alpha) {
+                                  double hb, double inv_den, double ci, double cj, double rhoi,
+                                  double rhoj, double alpha) {
   double coef = pri * fi + prj * fj;
   if constexpr (kViscosity) {
     if (vdotr < 0.0) {
-      const double hb = 0.5 * (hi + hj);
-      const double mu = hb * vdotr / (r2 + 0.01 * hb * hb);
-      const double pi_ij = -alpha * 0.5 * (ci + cj) * mu / (0.5 * (rhoi + rhoj));
+      const double mu = hb * vdotr * inv_den;
+      const double pi_ij = -alpha * (ci + cj) * mu / (rhoi + rhoj);
       coef += pi_ij * 0.5 * (fi + fj);
     }
   }
   return coef;
+}
+
+/// As above, computing h̄ and 1/(r² + 0.01·h̄²) itself.
+template <bool kViscosity>
+inline double momentumCoefficient(double pri, double fi, double prj, double fj, double vdotr,
+                                  double r2, double hi, double hj, double ci, double cj,
+                                  double rhoi, double rhoj, double alpha) {
+  const double hb = 0.5 * (hi + hj);
+  return momentumCoefficient<kViscosity>(pri, fi, prj, fj, vdotr, hb, 1.0 / (r2 + 0.01 * hb * hb),
+                                         ci, cj, rhoi, rhoj, alpha);
 }
 
 /// Continuity (18) in gather form at h_i, momentum (26) with the mixed gather/scatter pressure
@@ -120,19 +130,19 @@ struct WcsphEvaluator {
     const double vdotr = dvx * dx + dvy * dy;
     // Continuity (18), gather form: dρ_i/dt = Σ m_j (v_i − v_j)·∇W(x_ij, h_i).
     a.drho += mj * vdotr * fi;
+    const double hb = 0.5 * (a.hi + hj);
+    double inv_den = 0.0;
+    if constexpr (kViscosity || kDiffusion) inv_den = 1.0 / (r2 + 0.01 * hb * hb);
     // Momentum (26): −Σ m_j (P_i/ρ_i² ∇W(x_ij, h_i) + P_j/ρ_j² ∇W(x_ij, h_j)) + viscosity (14).
-    const double coef = momentumCoefficient<kViscosity>(a.pri, fi, rj.pr2, fj, vdotr, r2, a.hi, hj,
+    const double coef = momentumCoefficient<kViscosity>(a.pri, fi, rj.pr2, fj, vdotr, hb, inv_den,
                                                         a.ci, rj.c, a.rhoi, rj.rho, in.alpha);
     a.ax -= mj * coef * dx;
     a.ay -= mj * coef * dy;
     if constexpr (kDiffusion) {
       // Molteni & Colagrossi 2009: 2δ h c0 Σ (ρ_j − ρ_i) (x_ji·∇_iW)/(r² + 0.01h²) V_j.
-      const double hb = 0.5 * (a.hi + hj);
-      a.drho +=
-          2.0 * in.delta_c0 * hb * (rj.rho - a.rhoi) * (-fi * r2) / (r2 + 0.01 * hb * hb) * rj.vol;
+      a.drho += 2.0 * in.delta_c0 * hb * (rj.rho - a.rhoi) * (-fi * r2) * inv_den * rj.vol;
     }
   }
-
   /// Writes the rates of row i.
   void end(std::size_t i, const Acc& a) const {
     out.drho[i] = a.drho;
