@@ -195,8 +195,9 @@ double WallSet::facingDistance(std::size_t k, double x, double y) const {
 
 bool WallSet::insideHull(int k, double x, double y) const {
   const Hull& hull = hulls_[static_cast<std::size_t>(k)];
+  const double gx = x - hull.motion.pose.x, gy = y - hull.motion.pose.y;
+  if (gx * gx + gy * gy > hull.radius * hull.radius) return false;  // bounding circle about G
   const Vec2 p = hull.motion.pose.toBody({x, y});
-  if (p.x * p.x + p.y * p.y > hull.radius * hull.radius) return false;  // bounding circle
   const auto& v = hull.polygon.vertices();
   bool inside = false;
   for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
