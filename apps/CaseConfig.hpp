@@ -59,7 +59,7 @@ struct PhysicsConfig {
   DensityDiffusion density_diffusion = DensityDiffusion::None;  ///< δ-SPH variant
   double delta = 0.1;  ///< δ coefficient of the density diffusion [-]
   GhostPressureRule ghost_pressure = GhostPressureRule::Copy;  ///< ghost pressure rule
-  bool hull_push_out = true;  ///< put particles that crossed into a hull back out
+  bool wall_push_out = true;  ///< put particles that crossed a tank wall or a hull back
 };
 
 /// Tank wall shape (`[tank]`).

@@ -105,7 +105,7 @@ PhysicsConfig readPhysics(TableReader reader) {
   readNonNegative(reader, "delta", physics.delta);
   reader.readEnum("ghost_pressure", physics.ghost_pressure, ghostPressureRuleFromString,
                   ghostPressureRuleNames());
-  reader.read("hull_push_out", physics.hull_push_out);
+  reader.read("wall_push_out", physics.wall_push_out);
   reader.finish();
   return physics;
 }

@@ -67,7 +67,7 @@ void writePhysics(std::ostream& out, const PhysicsConfig& physics) {
   writeString(out, "density_diffusion", toString(physics.density_diffusion));
   writeNumber(out, "delta", physics.delta);
   writeString(out, "ghost_pressure", toString(physics.ghost_pressure));
-  writeBool(out, "hull_push_out", physics.hull_push_out);
+  writeBool(out, "wall_push_out", physics.wall_push_out);
 }
 
 void writeTank(std::ostream& out, const TankConfig& tank) {

@@ -225,7 +225,7 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     fig.pair_interactions_per_s = segment > 0.0 ? c.pair_entries / segment : 0.0;
     fig.neighbour_rebuilds = fluid_.neighbours().builds();
     fig.peak_memory_bytes = peakMemoryBytes();
-    fig.extra_numbers["hull_push_outs"] = static_cast<double>(c.pushed_out);
+    fig.extra_numbers["wall_push_outs"] = static_cast<double>(c.pushed_out);
     fig.extra_numbers["particles_removed_mass_kg"] = c.removed_mass;
     fig.extra_numbers["particle_force_evaluations_per_s"] =
         segment > 0.0 ? c.particle_evaluations / segment : 0.0;

@@ -111,13 +111,14 @@ bool FluidSolver::hullsMovedTooFar() const {
   return false;
 }
 
-void FluidSolver::pushOutOfHulls() {
-  if (!prm_.hull_push_out || walls_.hullCount() == 0) return;
+void FluidSolver::pushOutOfWalls() {
+  if (!prm_.wall_push_out || walls_.size() == 0) return;
   const std::size_t n = ps_.fluidCount();
   const int hulls = static_cast<int>(walls_.hullCount());
   std::size_t moved = 0;
 #pragma omp parallel for schedule(static) reduction(+ : moved)
   for (std::size_t i = 0; i < n; ++i) {
+    if (walls_.pushOutOfFixedWalls(ps_.x[i], ps_.y[i], ps_.vx[i], ps_.vy[i])) ++moved;
     for (int k = 0; k < hulls; ++k) {
       if (walls_.pushOutOfHull(k, ps_.x[i], ps_.y[i], ps_.vx[i], ps_.vy[i])) ++moved;
     }
@@ -126,7 +127,7 @@ void FluidSolver::pushOutOfHulls() {
 }
 
 void FluidSolver::prepare(bool allow_reorder) {
-  pushOutOfHulls();
+  pushOutOfWalls();
   updatePressure();
   if (!force_rebuild_) {
     ghosts_.refresh(ps_, walls_, ghost_opt_);

@@ -30,10 +30,11 @@ struct FluidParams {
   int sort_every = 10;   ///< reorder by cell every N list builds
   double cfl = 0.23;     ///< K of the time step (15)
   GhostPressure ghost_pressure = GhostPressure::Copy;  ///< ghost pressure rule
-  /// Put fluid particles that crossed into a hull back out (mirror position, reflected normal
-  /// velocity) before each evaluation: mirror ghosts repel a particle less the closer it gets,
-  /// since ∇W → 0 at r → 0, so a free-surface particle met by a keel can slip through.
-  bool hull_push_out = true;
+  /// Put fluid particles that crossed a tank wall or into a hull back (mirror position,
+  /// reflected normal velocity) before each evaluation: mirror ghosts repel a particle less the
+  /// closer it gets, since ∇W → 0 at r → 0, so a free-surface particle met by a keel, or a thin
+  /// jet running up a wall, can slip through.
+  bool wall_push_out = true;
   DomainBox domain{-1e9, 1e9, -1e9, 1e9};  ///< particles leaving it are removed
 };
 
@@ -121,7 +122,7 @@ class FluidSolver {
   void prepare(bool allow_reorder);
   void rebuild(bool allow_reorder);
   void removeEscaped();
-  void pushOutOfHulls();
+  void pushOutOfWalls();
   bool hullsMovedTooFar() const;
 
   FluidParams prm_;

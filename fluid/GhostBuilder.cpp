@@ -52,8 +52,14 @@ void GhostBuilder::refresh(ParticleSet& ps, const WallSet& walls, const GhostOpt
     const GhostRef& r = refs_[g];
     const std::size_t s = r.source, row = n_fluid + g;
     double x = ps.x[s], y = ps.y[s], vx = ps.vx[s], vy = ps.vy[s];
-    walls.mirror(static_cast<std::size_t>(r.first)).apply(x, y, vx, vy);
-    if (r.second >= 0) walls.mirror(static_cast<std::size_t>(r.second)).apply(x, y, vx, vy);
+    const MirrorOp& first = walls.mirror(static_cast<std::size_t>(r.first));
+    double area = first.jacobian(x, y);
+    first.apply(x, y, vx, vy);
+    if (r.second >= 0) {
+      const MirrorOp& second = walls.mirror(static_cast<std::size_t>(r.second));
+      area *= second.jacobian(x, y);
+      second.apply(x, y, vx, vy);
+    }
     ps.x[row] = x;
     ps.y[row] = y;
     ps.vx[row] = vx;
@@ -69,7 +75,7 @@ void GhostBuilder::refresh(ParticleSet& ps, const WallSet& walls, const GhostOpt
       ps.c[row] = ps.c[s];
     }
     ps.h[row] = ps.h[s];
-    ps.m[row] = ps.m[s];
+    ps.m[row] = ps.m[s] * area;
     ps.id[row] = -1 - ps.id[s];
   }
 }

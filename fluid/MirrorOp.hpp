@@ -33,6 +33,16 @@ struct MirrorOp {
     return radius - std::hypot(x - px, y - py);
   }
 
+  /// Area ratio of the image of a small patch at (x, y): 1 across a line; (2R − r)/r across a
+  /// circle, whose radial reflection spreads a ring of radius r < R over the longer ring 2R − r.
+  /// A ghost's mass is its source's times this, so that ghosts fill the image region with the
+  /// source density (Σ m_j/ρ_j W_ij stays complete at a curved wall).
+  double jacobian(double x, double y) const {
+    if (kind == Kind::Line) return 1.0;
+    const double r = std::hypot(x - px, y - py);
+    return r > 0.0 ? (2.0 * radius - r) / r : 1.0;
+  }
+
   /// Maps a source point and velocity to its ghost image, in place.
   void apply(double& x, double& y, double& vx, double& vy) const {
     double ux = nx, uy = ny, d = 0.0;

@@ -230,6 +230,39 @@ bool WallSet::pushOutOfHull(int k, double& x, double& y, double& vx, double& vy)
   return true;
 }
 
+bool WallSet::pushOutOfFixedWalls(double& x, double& y, double& vx, double& vy) const {
+  bool moved = false;
+  for (const Wall& w : walls_) {
+    if (w.hull >= 0 || w.op.signedDistance(x, y) >= 0.0) continue;
+    // Behind the wall's line or circle: only within the segment's span or the arc's angles.
+    if (w.op.kind == MirrorOp::Kind::Line) {
+      const double dx = w.bx - w.ax, dy = w.by - w.ay;
+      const double t = ((x - w.ax) * dx + (y - w.ay) * dy) / (dx * dx + dy * dy);
+      if (t < 0.0 || t > 1.0) continue;
+    } else {
+      double theta = std::atan2(y - w.op.py, x - w.op.px);
+      while (theta < w.theta0)
+        theta += 2.0 * std::numbers::pi;
+      while (theta >= w.theta0 + 2.0 * std::numbers::pi)
+        theta -= 2.0 * std::numbers::pi;
+      if (theta > w.theta1) continue;
+    }
+    double gx = x, gy = y, gvx = vx, gvy = vy;
+    w.op.apply(gx, gy, gvx, gvy);  // the image: back on the fluid side, normal velocity reflected
+    // Outward normal velocity (relative to the wall) is reflected; inward is kept.
+    const double ox = x - gx, oy = y - gy;  // points out of the fluid
+    const double vn_out = (vx - 0.5 * (vx + gvx)) * ox + (vy - 0.5 * (vy + gvy)) * oy;
+    x = gx;
+    y = gy;
+    if (vn_out > 0.0) {
+      vx = gvx;
+      vy = gvy;
+    }
+    moved = true;
+  }
+  return moved;
+}
+
 double WallSet::hullDepth(int k, double x, double y) const {
   if (!insideHull(k, x, y)) return 0.0;
   const Hull& hull = hulls_[static_cast<std::size_t>(k)];

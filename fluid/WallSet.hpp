@@ -75,6 +75,10 @@ class WallSet {
   /// point (back into the fluid) and reflects the normal velocity relative to the wall,
   /// (v − V_M)·n → |(v − V_M)·n|; returns whether it moved the particle.
   bool pushOutOfHull(int k, double& x, double& y, double& vx, double& vy) const;
+  /// When (x, y) lies behind a fixed wall (segment or arc, within its extent), mirrors it back
+  /// to the fluid side and reflects its normal velocity when it points out of the fluid; returns
+  /// whether it moved the particle.
+  bool pushOutOfFixedWalls(double& x, double& y, double& vx, double& vy) const;
   /// True when the image (gx, gy) through primitive `first` (and `second` at a concave corner,
   /// else −1) lies where that primitive (or that corner) is the nearest part of its hull, inside
   /// the hull. Always true for fixed walls.
