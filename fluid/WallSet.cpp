@@ -213,12 +213,36 @@ bool WallSet::pushOutOfHull(int k, double& x, double& y, double& vx, double& vy)
   if (!insideHull(k, x, y)) return false;
   const Hull& hull = hulls_[static_cast<std::size_t>(k)];
   const HullMotion& m = hull.motion;
-  const bodies::ClosestPoint cp = hull.polygon.closestPoint(m.pose.toBody({x, y}));
-  const Vec2 n = m.pose.rotate(cp.normal);  // outward, world axes
-  const Vec2 at = m.pose.toWorld(cp.point);
-  const double depth = std::max(0.0, -cp.signed_distance);
-  x = at.x + depth * n.x;
-  y = at.y + depth * n.y;
+  const Vec2 q = m.pose.toBody({x, y});
+  const bodies::ClosestPoint cp = hull.polygon.closestPoint(q);
+  const auto& v = hull.polygon.vertices();
+  const std::size_t ne = v.size();
+  // The exit direction (body frame) and how far along it the hull boundary is. Near a convex
+  // corner two edges can be equally near (a point on a symmetric keel's axis): there the exit
+  // is along the corner's bisector, so that a symmetric flow stays symmetric whatever the
+  // round-off decides between the two edges.
+  Vec2 nb = cp.normal;
+  double exit = std::max(0.0, -cp.signed_distance);
+  for (const std::size_t other : {(cp.edge + ne - 1) % ne, (cp.edge + 1) % ne}) {
+    const Vec2& no = hull.polygon.edgeNormal(other);
+    const Vec2& a = v[other];
+    const double d_other = -((q.x - a.x) * no.x + (q.y - a.y) * no.y);  // depth below its line
+    const Vec2& ne_n = hull.polygon.edgeNormal(cp.edge);
+    if (std::abs(d_other - exit) <= 1e-9 * (exit + hull.radius * 1e-6)) {
+      const Vec2 sum{ne_n.x + no.x, ne_n.y + no.y};
+      const double len = std::hypot(sum.x, sum.y);
+      if (len > 1e-12) {
+        nb = {sum.x / len, sum.y / len};
+        const double cos_half = nb.x * ne_n.x + nb.y * ne_n.y;
+        exit = std::max(exit, d_other) / cos_half;
+      }
+      break;
+    }
+  }
+  const Vec2 n = m.pose.rotate(nb);  // outward, world axes
+  x += 2.0 * exit * n.x;
+  y += 2.0 * exit * n.y;
+  const Vec2 at{x - exit * n.x, y - exit * n.y};  // where it crossed the boundary
   // Wall velocity at the contact point, V_M = V_G + ω × (M − G).
   const double wx = m.vx - m.omega * (at.y - m.pose.y);
   const double wy = m.vy + m.omega * (at.x - m.pose.x);

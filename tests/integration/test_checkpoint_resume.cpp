@@ -116,17 +116,18 @@ std::string status(const std::string& out) {
   return at == std::string::npos ? "" : json.substr(at + 11, json.find('"', at + 11) - at - 11);
 }
 
+/// Each test makes its own uninterrupted reference: ctest runs the tests of one executable as
+/// separate processes, possibly at the same time, so they share no folder.
 class Resume : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    reference_ = new std::string(tmpDir("reference"));
-    ASSERT_EQ(runToEnd(runArgs(*reference_)), 0);
-    ASSERT_EQ(status(*reference_), "completed");
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    reference_ = tmpDir("reference_" + name);
+    ASSERT_EQ(runToEnd(runArgs(reference_)), 0);
+    ASSERT_EQ(status(reference_), "completed");
   }
-  static void TearDownTestSuite() { delete reference_; }
-  static std::string* reference_;
+  std::string reference_;
 };
-std::string* Resume::reference_ = nullptr;
 
 TEST_F(Resume, SigkillThenResumeGivesTheUninterruptedResults) {
   const std::string out = tmpDir("killed");
@@ -141,9 +142,9 @@ TEST_F(Resume, SigkillThenResumeGivesTheUninterruptedResults) {
 
   ASSERT_EQ(runToEnd({SLAMSPH_BIN, "run", "--resume", out, "--quiet", "--threads", "1"}), 0);
   EXPECT_EQ(status(out), "completed");
-  EXPECT_EQ(readText(out + "/bodies.csv"), readText(*reference_ + "/bodies.csv"));
-  EXPECT_EQ(readText(out + "/sensors.csv"), readText(*reference_ + "/sensors.csv"));
-  expectSameFields(*reference_, out);
+  EXPECT_EQ(readText(out + "/bodies.csv"), readText(reference_ + "/bodies.csv"));
+  EXPECT_EQ(readText(out + "/sensors.csv"), readText(reference_ + "/sensors.csv"));
+  expectSameFields(reference_, out);
 }
 
 TEST_F(Resume, SigintWritesACheckpointAndResumes) {
@@ -158,8 +159,8 @@ TEST_F(Resume, SigintWritesACheckpointAndResumes) {
 
   ASSERT_EQ(runToEnd({SLAMSPH_BIN, "run", "--resume", out, "--quiet"}), 0);
   EXPECT_EQ(status(out), "completed");
-  EXPECT_EQ(readText(out + "/bodies.csv"), readText(*reference_ + "/bodies.csv"));
-  expectSameFields(*reference_, out);
+  EXPECT_EQ(readText(out + "/bodies.csv"), readText(reference_ + "/bodies.csv"));
+  expectSameFields(reference_, out);
 }
 
 TEST(ResumeErrors, ResumeWithoutACheckpointIsABadInput) {
