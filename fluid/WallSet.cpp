@@ -257,7 +257,13 @@ bool WallSet::pushOutOfHull(int k, double& x, double& y, double& vx, double& vy)
 bool WallSet::pushOutOfFixedWalls(double& x, double& y, double& vx, double& vy) const {
   bool moved = false;
   for (const Wall& w : walls_) {
-    if (w.hull >= 0 || w.op.signedDistance(x, y) >= 0.0) continue;
+    if (w.hull >= 0) continue;
+    if (w.op.kind == MirrorOp::Kind::Circle) {
+      const double rx = x - w.op.px, ry = y - w.op.py;  // inside the circle: in front of it
+      if (rx * rx + ry * ry <= w.op.radius * w.op.radius) continue;
+    } else if (w.op.signedDistance(x, y) >= 0.0) {
+      continue;
+    }
     // Behind the wall's line or circle: only within the segment's span or the arc's angles.
     if (w.op.kind == MirrorOp::Kind::Line) {
       const double dx = w.bx - w.ax, dy = w.by - w.ay;
