@@ -310,7 +310,7 @@ std::string Simulation::diagnose(RunClock& clk, const fluid::HealthLimits& limit
   const fluid::HealthReport health = fluid::checkHealth(fluid_, limits);
   if (!health.ok()) return health.describe();
   // Weak compressibility: the bulk of the flow and the bodies stay below the Mach limit.
-  double u = fluid::bulkSpeed(fluid_.particles(), kBulkFraction);
+  double u = fluid::bulkSpeed(fluid_.particles(), kBulkFraction, speed_scratch_);
   for (const coupling::CoupledBody& b : system_->bodies())
     u = std::max(u, std::hypot(b.state.vx, b.state.vy));
   const double mach = u / cfg_.fluid.c0_ms;

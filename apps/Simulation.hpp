@@ -79,6 +79,7 @@ class Simulation {
   fluid::FluidSolver fluid_;
   std::unique_ptr<coupling::CoupledSystem> system_;  // refers to fluid_
   int interrupt_signal_ = 0;
+  mutable std::vector<double> speed_scratch_;  // bulkSpeed() work space
 };
 
 }  // namespace slamsph::app

@@ -83,10 +83,10 @@ HealthReport checkHealth(const FluidSolver& fluid, const HealthLimits& limits) {
   return r;
 }
 
-double bulkSpeed(const ParticleSet& ps, double fraction) {
+double bulkSpeed(const ParticleSet& ps, double fraction, std::vector<double>& speed2) {
   const std::size_t n = ps.fluidCount();
   if (n == 0) return 0.0;
-  std::vector<double> speed2(n);
+  speed2.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     speed2[i] = ps.vx[i] * ps.vx[i] + ps.vy[i] * ps.vy[i];
   const auto k =

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "fluid/FluidSolver.hpp"
 
@@ -53,6 +54,7 @@ HealthReport checkHealth(const FluidSolver& fluid, const HealthLimits& limits);
 /// The speed that `fraction` of the fluid particles do not exceed (e.g. 0.9), the bulk flow
 /// speed: thin jets and spray are fast at nearly zero pressure and do not make the flow
 /// compressible, so the Mach limit of weak compressibility is checked on the bulk [m/s].
-double bulkSpeed(const ParticleSet& ps, double fraction);
+/// `scratch` is reused between calls (no allocation per step once warm).
+double bulkSpeed(const ParticleSet& ps, double fraction, std::vector<double>& scratch);
 
 }  // namespace slamsph::fluid

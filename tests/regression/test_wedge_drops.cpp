@@ -1,6 +1,8 @@
 /// Free wedge drops coupled through DART (issue 4, items 4 and 5), at CI resolution.
 #include <gtest/gtest.h>
 
+#include "tests/common/CsvTable.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,25 +16,8 @@
 using namespace slamsph;
 
 namespace {
-using Table = std::map<std::string, std::vector<double>>;
-
-Table readCsv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');)
-    names.push_back(c);
-  Table t;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::string c;
-    for (std::size_t k = 0; std::getline(ls, c, ','); ++k)
-      t[names[k]].push_back(std::stod(c));
-  }
-  return t;
-}
+using slamsph::test::readCsv;
+using slamsph::test::Table;
 
 Table runDrop(const std::string& case_file, const std::string& tag,
               std::vector<std::string> overrides) {

@@ -6,6 +6,8 @@
 /// bodies.csv, energy.csv, run.json) and rebuild the hulls from the case geometry.
 #include <gtest/gtest.h>
 
+#include "tests/common/CsvTable.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -49,7 +51,8 @@ struct HardCase {
 };
 
 /// A CSV table by column name.
-using Table = std::map<std::string, std::vector<double>>;
+using slamsph::test::readCsv;
+using slamsph::test::Table;
 
 /// What the checks measured, for the printout and the case-specific checks.
 struct Figures {
@@ -94,25 +97,6 @@ std::string jsonValue(const std::string& json, const std::string& key) {
 double jsonNumber(const std::string& json, const std::string& key) {
   const std::string v = jsonValue(json, key);
   return v.empty() || v == "null" ? std::numeric_limits<double>::quiet_NaN() : std::stod(v);
-}
-
-/// Reads a CSV with a header line into columns; "nan"/"inf" fields are read as such.
-Table readCsv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');)
-    names.push_back(c);
-  Table t;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::string c;
-    for (std::size_t k = 0; std::getline(ls, c, ',') && k < names.size(); ++k)
-      t[names[k]].push_back(std::stod(c));
-  }
-  return t;
 }
 
 bool allFinite(const std::vector<double>& v) {
