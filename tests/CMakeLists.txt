@@ -14,7 +14,11 @@ foreach(label unit integration regression stability)
       SLAMSPH_BIN="$<TARGET_FILE:slamsph>"
       SLAMSPH_TEST_TMP="${CMAKE_BINARY_DIR}/test_tmp")
     add_dependencies(${name} slamsph)
-    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+    # ctest -j runs tests side by side on the cores: each in-process run takes one thread unless it
+    # asks for more (--threads), and idle OpenMP threads sleep instead of spinning, which would
+    # otherwise slow a neighbouring test several-fold on a 2-core machine.
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT
+                         "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE" DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()
 
