@@ -31,6 +31,8 @@ file(GLOB SLAMSPH_FLUID_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fluid/*.cpp)
 add_library(slamsph_fluid STATIC ${SLAMSPH_FLUID_SRC})
 target_include_directories(slamsph_fluid PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(slamsph_fluid PUBLIC slamsph_bodies OpenMP::OpenMP_CXX)
+# sqrt need not set errno (never read): without this a vectorised loop cannot use vsqrtpd.
+target_compile_options(slamsph_fluid PRIVATE -fno-math-errno)
 # Only the fluid's hot loops are tuned: code that shares Eigen types with the packaged DART
 # must keep DART's instruction set (Eigen's alignment is part of the ABI).
 if(SLAMSPH_NATIVE)

@@ -40,6 +40,17 @@ struct CubicSplineKernel {
     return q < 2.0 ? -s * 0.75 * t * t * inv_r * h : 0.0;
   }
 
+  /// gradFactor(r, inv_r, h, inv_h, s) without branches (both pieces are evaluated and one is
+  /// selected), so that a loop over neighbours vectorises; 0 for q ≥ 2.
+  static double gradFactorSelect(double r, double inv_r, double h, double inv_h, double s) {
+    const double q = r * inv_h;
+    const double t = 2.0 - q;
+    const double inner = s * (-3.0 + 2.25 * q);
+    const double outer = -s * 0.75 * t * t * inv_r * h;
+    const double f = q < 1.0 ? inner : outer;
+    return q < 2.0 ? f : 0.0;
+  }
+
   /// (dW/dr)/r, so that ∇_i W(x_i − x_j, h) = gradFactor(r, h)·(x_i − x_j); finite at r = 0.
   static double gradFactor(double r, double h) {
     const double q = r / h;

@@ -154,7 +154,7 @@ namespace {
 template <bool kVisc, bool kDiff>
 void runRates(const NeighbourList& nl, std::size_t n, const WcsphInputs& in,
               const WcsphRates& out) {
-  forEachPair(nl, n, WcsphEvaluator<kVisc, kDiff>{in, out});
+  forEachPairSimd(nl, n, WcsphEvaluator<kVisc, kDiff>{in, out});
 }
 }  // namespace
 

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include "fluid/CubicSplineKernel.hpp"
+#include "fluid/PairLoop.hpp"
 
 namespace slamsph::fluid {
 
@@ -23,6 +25,11 @@ struct alignas(32) PairRow {
   double rho;     ///< density [kg/m^3]
   double vol;     ///< m/ρ [m^2]
   double kscale;  ///< CubicSplineKernel::gradScale(1/h) [1/m^4]
+};
+
+/// One neighbour's values, read from a batch slot.
+struct PairRowView {
+  double x, y, vx, vy, h, inv_h, m, pr2, c, rho, vol, kscale;  ///< as in PairRow
 };
 
 /// Read-only particle arrays and coefficients the pair terms need.
@@ -84,70 +91,89 @@ inline double momentumCoefficient(double pri, double fi, double prj, double fj, 
 /// Continuity (18) in gather form at h_i, momentum (26) with the mixed gather/scatter pressure
 /// term, optional Monaghan viscosity (14) and optional Molteni-Colagrossi density diffusion.
 /// The optional terms are template switches: when off they are not compiled into the loop.
+/// The pair term is branch-free (every piece is evaluated and selected), so that the
+/// neighbour loop of forEachPairSimd vectorises; beyond the support both kernel gradients are
+/// zero and so is every term.
 template <bool kViscosity, bool kDiffusion>
 struct WcsphEvaluator {
   WcsphInputs in;  ///< particle data
   WcsphRates out;  ///< rates written in end()
 
-  /// Per-row accumulator.
-  struct Acc {
-    double drho = 0.0, ax = 0.0, ay = 0.0;
-    double xi, yi, vxi, vyi, rhoi, pri, ci, hi, inv_hi, si;
+  /// Neighbour data of a batch of pairs, one contiguous array per field (vector loads).
+  struct Batch {
+    static constexpr std::uint32_t kSize = 32;  ///< slots, a multiple of kLanes (rows: 20-30)
+    alignas(64) double x[kSize], y[kSize], vx[kSize], vy[kSize], h[kSize], inv_h[kSize];
+    alignas(64) double m[kSize], pr2[kSize], c[kSize], rho[kSize], vol[kSize], kscale[kSize];
   };
 
-  /// Loads row i.
-  Acc begin(std::size_t i) const {
-    const PairRow& r = in.rows[i];
-    Acc a;
-    a.xi = r.x;
-    a.yi = r.y;
-    a.vxi = r.vx;
-    a.vyi = r.vy;
-    a.rhoi = r.rho;
-    a.pri = r.pr2;
-    a.ci = r.c;
-    a.hi = r.h;
-    a.inv_hi = r.inv_h;
-    a.si = r.kscale;
-    return a;
+  /// Row i's own data, read once per row.
+  PairRow row(std::size_t i) const { return in.rows[i]; }
+
+  /// Copies neighbour j into slot l of the batch.
+  void load(Batch& b, std::uint32_t l, std::uint32_t j) const {
+    const PairRow& r = in.rows[j];
+    b.x[l] = r.x;
+    b.y[l] = r.y;
+    b.vx[l] = r.vx;
+    b.vy[l] = r.vy;
+    b.h[l] = r.h;
+    b.inv_h[l] = r.inv_h;
+    b.m[l] = r.m;
+    b.pr2[l] = r.pr2;
+    b.c[l] = r.c;
+    b.rho[l] = r.rho;
+    b.vol[l] = r.vol;
+    b.kscale[l] = r.kscale;
   }
 
-  /// Adds the contribution of neighbour j to row i.
-  void pair(std::size_t, std::size_t j, Acc& a) const {
-    const PairRow& rj = in.rows[j];
-    const double dx = a.xi - rj.x, dy = a.yi - rj.y;
+  /// Fills slot l with neighbour j at zero mass and volume: every term of pair() vanishes.
+  void loadPadding(Batch& b, std::uint32_t l, std::uint32_t j) const {
+    load(b, l, j);
+    b.m[l] = 0.0;
+    b.vol[l] = 0.0;
+  }
+
+  /// Contribution of the neighbour in slot l to row i: (dρ_i/dt, a_x, a_y).
+  PairSums pair(const PairRow& ri, const Batch& b, std::uint32_t l) const {
+    const PairRowView rj{b.x[l], b.y[l],   b.vx[l], b.vy[l],  b.h[l],   b.inv_h[l],
+                         b.m[l], b.pr2[l], b.c[l],  b.rho[l], b.vol[l], b.kscale[l]};
+    const double dx = ri.x - rj.x, dy = ri.y - rj.y;
     const double r2 = dx * dx + dy * dy;
-    const double hj = rj.h;
-    const double hmax = std::max(a.hi, hj);
-    if (r2 >= 4.0 * hmax * hmax) return;
     const double inv_r = 1.0 / std::sqrt(r2);
     const double r = r2 * inv_r;
-    const double fi = CubicSplineKernel::gradFactor(r, inv_r, a.hi, a.inv_hi, a.si);
-    const double fj =
-        hj == a.hi ? fi : CubicSplineKernel::gradFactor(r, inv_r, hj, rj.inv_h, rj.kscale);
+    const double fi = CubicSplineKernel::gradFactorSelect(r, inv_r, ri.h, ri.inv_h, ri.kscale);
+    const double fj = CubicSplineKernel::gradFactorSelect(r, inv_r, rj.h, rj.inv_h, rj.kscale);
     const double mj = rj.m;
-    const double dvx = a.vxi - rj.vx, dvy = a.vyi - rj.vy;
+    const double dvx = ri.vx - rj.vx, dvy = ri.vy - rj.vy;
     const double vdotr = dvx * dx + dvy * dy;
+    PairSums c;
     // Continuity (18), gather form: dρ_i/dt = Σ m_j (v_i − v_j)·∇W(x_ij, h_i).
-    a.drho += mj * vdotr * fi;
-    const double hb = 0.5 * (a.hi + hj);
-    double inv_den = 0.0;
-    if constexpr (kViscosity || kDiffusion) inv_den = 1.0 / (r2 + 0.01 * hb * hb);
+    c.s0 = mj * vdotr * fi;
+    const double hb = 0.5 * (ri.h + rj.h);
     // Momentum (26): −Σ m_j (P_i/ρ_i² ∇W(x_ij, h_i) + P_j/ρ_j² ∇W(x_ij, h_j)) + viscosity (14).
-    const double coef = momentumCoefficient<kViscosity>(a.pri, fi, rj.pr2, fj, vdotr, hb, inv_den,
-                                                        a.ci, rj.c, a.rhoi, rj.rho, in.alpha);
-    a.ax -= mj * coef * dx;
-    a.ay -= mj * coef * dy;
-    if constexpr (kDiffusion) {
-      // Molteni & Colagrossi 2009: 2δ h c0 Σ (ρ_j − ρ_i) (x_ji·∇_iW)/(r² + 0.01h²) V_j.
-      a.drho += 2.0 * in.delta_c0 * hb * (rj.rho - a.rhoi) * (-fi * r2) * inv_den * rj.vol;
+    double coef = ri.pr2 * fi + rj.pr2 * fj;
+    if constexpr (kViscosity || kDiffusion) {
+      const double inv_den = 1.0 / (r2 + 0.01 * hb * hb);
+      if constexpr (kViscosity) {
+        // Monaghan Π_ij (14) when the pair approaches, pair means of h, c, ρ, ε = 0.01.
+        const double mu = hb * vdotr * inv_den;
+        const double pi_ij = -in.alpha * (ri.c + rj.c) * mu / (ri.rho + rj.rho);
+        coef += vdotr < 0.0 ? pi_ij * 0.5 * (fi + fj) : 0.0;
+      }
+      if constexpr (kDiffusion) {
+        // Molteni & Colagrossi 2009: 2δ h c0 Σ (ρ_j − ρ_i) (x_ji·∇_iW)/(r² + 0.01h²) V_j.
+        c.s0 += 2.0 * in.delta_c0 * hb * (rj.rho - ri.rho) * (-fi * r2) * inv_den * rj.vol;
+      }
     }
+    c.s1 = -mj * coef * dx;
+    c.s2 = -mj * coef * dy;
+    return c;
   }
   /// Writes the rates of row i.
-  void end(std::size_t i, const Acc& a) const {
-    out.drho[i] = a.drho;
-    out.ax[i] = a.ax;
-    out.ay[i] = a.ay - in.gravity;
+  void end(std::size_t i, const PairRow&, const PairSums& s) const {
+    out.drho[i] = s.s0;
+    out.ax[i] = s.s1;
+    out.ay[i] = s.s2 - in.gravity;
   }
 };
 
