@@ -8,9 +8,13 @@
 namespace slamsph::fluid {
 
 void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
-                     const std::vector<std::uint32_t>& members, double cell) {
+                     const std::vector<double>& h, const std::vector<std::uint32_t>& members,
+                     double cell) {
   cell_ = cell;
   sorted_.clear();
+  xs_.clear();
+  ys_.clear();
+  hs_.clear();
   if (members.empty()) {
     nx_ = ny_ = 0;
     start_.assign(1, 0);
@@ -36,18 +40,28 @@ void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
   }
   const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_;
   start_.assign(ncell + 1, 0);
-  std::vector<std::uint32_t> cell_of(members.size());
+  cell_of_.resize(members.size());
   for (std::size_t m = 0; m < members.size(); ++m) {
     const std::uint32_t k = members[m];
-    cell_of[m] = static_cast<std::uint32_t>(row(y[k]) * nx_ + column(x[k]));
-    ++start_[cell_of[m] + 1];
+    cell_of_[m] = static_cast<std::uint32_t>(row(y[k]) * nx_ + column(x[k]));
+    ++start_[cell_of_[m] + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c)
     start_[c + 1] += start_[c];
-  sorted_.resize(members.size());
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t m = 0; m < members.size(); ++m)
-    sorted_[fill[cell_of[m]]++] = members[m];
+  const std::size_t n = members.size();
+  sorted_.resize(n);
+  xs_.resize(n);
+  ys_.resize(n);
+  hs_.resize(n);
+  fill_.assign(start_.begin(), start_.end() - 1);
+  for (std::size_t m = 0; m < n; ++m) {
+    const std::uint32_t k = members[m];
+    const std::uint32_t slot = fill_[cell_of_[m]]++;
+    sorted_[slot] = k;
+    xs_[slot] = x[k];
+    ys_[slot] = y[k];
+    hs_[slot] = h[k];
+  }
 }
 
 int CellGrid::column(double x) const {

@@ -7,12 +7,14 @@
 
 namespace slamsph::fluid {
 
-/// Bins a set of points into square cells; cell contents are stored contiguously.
+/// Bins a set of points into square cells; cell contents are stored contiguously, with a copy
+/// of each member's position and smoothing length in the same order, so that a search scans
+/// the cells of one grid row as one contiguous range.
 class CellGrid {
  public:
-  /// Builds the grid of cell size `cell` over the points `members` (indices into x, y).
+  /// Builds the grid of cell size `cell` over the points `members` (indices into x, y, h).
   void build(const std::vector<double>& x, const std::vector<double>& y,
-             const std::vector<std::uint32_t>& members, double cell);
+             const std::vector<double>& h, const std::vector<std::uint32_t>& members, double cell);
 
   /// Cell size [m].
   double cellSize() const { return cell_; }
@@ -30,6 +32,12 @@ class CellGrid {
   std::uint32_t cellEnd(int ix, int iy) const { return start_[iy * nx_ + ix + 1]; }
   /// Member indices ordered by cell.
   const std::vector<std::uint32_t>& sorted() const { return sorted_; }
+  /// x of the members in sorted() order [m].
+  const std::vector<double>& sortedX() const { return xs_; }
+  /// y of the members in sorted() order [m].
+  const std::vector<double>& sortedY() const { return ys_; }
+  /// Smoothing lengths of the members in sorted() order [m].
+  const std::vector<double>& sortedH() const { return hs_; }
   /// True when the grid holds no point.
   bool empty() const { return sorted_.empty(); }
 
@@ -38,6 +46,8 @@ class CellGrid {
   int nx_ = 0, ny_ = 0;
   std::vector<std::uint32_t> start_;
   std::vector<std::uint32_t> sorted_;
+  std::vector<double> xs_, ys_, hs_;
+  std::vector<std::uint32_t> cell_of_, fill_;  // scratch, kept between builds
 };
 
 }  // namespace slamsph::fluid

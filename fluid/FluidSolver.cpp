@@ -60,7 +60,7 @@ void FluidSolver::rebuild(bool allow_reorder) {
     }
     if (n > 0) {
       CellGrid grid;
-      grid.build(ps_.x, ps_.y, members, 2.0 * h_min + prm_.skin);
+      grid.build(ps_.x, ps_.y, ps_.h, members, 2.0 * h_min + prm_.skin);
       std::vector<std::size_t> order(grid.sorted().begin(), grid.sorted().end());
       ps_.permuteFluid(order);
     }

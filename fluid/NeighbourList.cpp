@@ -8,28 +8,34 @@
 
 namespace slamsph::fluid {
 
-template <class Visit>
-void NeighbourList::visitCandidates(const ParticleSet& ps, std::uint32_t i, Visit&& visit) const {
+std::size_t NeighbourList::appendNeighbours(const ParticleSet& ps, std::uint32_t i,
+                                            std::vector<std::uint32_t>& buf,
+                                            std::size_t used) const {
   const double xi = ps.x[i], yi = ps.y[i], hi = ps.h[i];
   for (const Level& lv : levels_) {
     if (lv.grid.empty()) continue;
     const double reach = 2.0 * std::max(hi, lv.h_max) + skin_;
     const int cx0 = lv.grid.column(xi - reach), cx1 = lv.grid.column(xi + reach);
     const int cy0 = lv.grid.row(yi - reach), cy1 = lv.grid.row(yi + reach);
-    const auto& sorted = lv.grid.sorted();
+    const std::uint32_t* sorted = lv.grid.sorted().data();
+    const double* xs = lv.grid.sortedX().data();
+    const double* ys = lv.grid.sortedY().data();
+    const double* hs = lv.grid.sortedH().data();
     for (int cy = cy0; cy <= cy1; ++cy) {
-      for (int cx = cx0; cx <= cx1; ++cx) {
-        const std::uint32_t e = lv.grid.cellEnd(cx, cy);
-        for (std::uint32_t s = lv.grid.cellBegin(cx, cy); s < e; ++s) {
-          const std::uint32_t j = sorted[s];
-          if (j == i) continue;
-          const double dx = xi - ps.x[j], dy = yi - ps.y[j];
-          const double cut = 2.0 * std::max(hi, ps.h[j]) + skin_;
-          if (dx * dx + dy * dy < cut * cut) visit(j);
-        }
+      // The cells cx0..cx1 of one grid row are one contiguous range of the sorted members.
+      const std::uint32_t b = lv.grid.cellBegin(cx0, cy), e = lv.grid.cellEnd(cx1, cy);
+      if (buf.size() < used + (e - b)) buf.resize(2 * (used + (e - b)));
+      std::uint32_t* out = buf.data();
+      for (std::uint32_t s = b; s < e; ++s) {
+        const double dx = xi - xs[s], dy = yi - ys[s];
+        const double cut = 2.0 * std::max(hi, hs[s]) + skin_;
+        // Branch-free append: every candidate is written, only an accepted one is kept.
+        out[used] = sorted[s];
+        used += static_cast<std::size_t>((dx * dx + dy * dy < cut * cut) & (sorted[s] != i));
       }
     }
   }
+  return used;
 }
 
 void NeighbourList::build(const ParticleSet& ps, double skin) {
@@ -40,49 +46,58 @@ void NeighbourList::build(const ParticleSet& ps, double skin) {
 
   // Levels of smoothing length, a factor 2 apart.
   double h_min = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(min : h_min)
   for (std::size_t k = 0; k < n_rows; ++k)
     h_min = std::min(h_min, ps.h[k]);
-  std::vector<int> level_of(n_rows, 0);
+  level_of_.resize(n_rows);
   int n_levels = 1;
+#pragma omp parallel for schedule(static) reduction(max : n_levels)
   for (std::size_t k = 0; k < n_rows; ++k) {
-    level_of[k] = std::min(30, static_cast<int>(std::floor(std::log2(ps.h[k] / h_min))));
-    n_levels = std::max(n_levels, level_of[k] + 1);
+    level_of_[k] = std::min(30, static_cast<int>(std::floor(std::log2(ps.h[k] / h_min))));
+    n_levels = std::max(n_levels, level_of_[k] + 1);
   }
-  levels_.assign(static_cast<std::size_t>(n_levels), Level{});
+  levels_.resize(static_cast<std::size_t>(n_levels));  // grids and member lists keep capacity
+  for (Level& lv : levels_) {
+    lv.h_max = 0.0;
+    lv.members.clear();
+  }
   for (std::size_t k = 0; k < n_rows; ++k) {
-    Level& lv = levels_[static_cast<std::size_t>(level_of[k])];
+    Level& lv = levels_[static_cast<std::size_t>(level_of_[k])];
     lv.members.push_back(static_cast<std::uint32_t>(k));
     lv.h_max = std::max(lv.h_max, ps.h[k]);
   }
   for (Level& lv : levels_) {
-    lv.grid.build(ps.x, ps.y, lv.members, 2.0 * lv.h_max + skin_);
+    lv.grid.build(ps.x, ps.y, ps.h, lv.members, 2.0 * lv.h_max + skin_);
   }
 
   // One pass: each thread fills the rows of its static block into its own buffer; the blocks
   // are then concatenated in row order, so the list is the same whatever the thread count.
   offsets_.assign(n_fluid + 1, 0);
-  std::vector<std::vector<std::uint32_t>>& parts = parts_;  // kept: no allocation once warm
 #pragma omp parallel
   {
 #pragma omp single
-    parts.resize(static_cast<std::size_t>(omp_get_num_threads()));
-    std::vector<std::uint32_t>& mine = parts[static_cast<std::size_t>(omp_get_thread_num())];
-    mine.clear();
+    {
+      parts_.resize(static_cast<std::size_t>(omp_get_num_threads()));  // kept: no allocation
+      parts_used_.assign(parts_.size(), 0);                            // once warm
+    }
+    const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
+    std::vector<std::uint32_t>& mine = parts_[me];
+    std::size_t used = 0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n_fluid; ++i) {
-      const std::size_t before = mine.size();
-      visitCandidates(ps, static_cast<std::uint32_t>(i),
-                      [&mine](std::uint32_t j) { mine.push_back(j); });
-      offsets_[i + 1] = static_cast<std::uint32_t>(mine.size() - before);
+      const std::size_t before = used;
+      used = appendNeighbours(ps, static_cast<std::uint32_t>(i), mine, used);
+      offsets_[i + 1] = static_cast<std::uint32_t>(used - before);
     }
+    parts_used_[me] = used;
   }
   for (std::size_t i = 0; i < n_fluid; ++i)
     offsets_[i + 1] += offsets_[i];
   nbr_.resize(offsets_[n_fluid]);
   std::size_t at = 0;
-  for (const auto& part : parts) {
-    std::copy(part.begin(), part.end(), nbr_.begin() + static_cast<std::ptrdiff_t>(at));
-    at += part.size();
+  for (std::size_t t = 0; t < parts_.size(); ++t) {
+    std::copy_n(parts_[t].begin(), parts_used_[t], nbr_.begin() + static_cast<std::ptrdiff_t>(at));
+    at += parts_used_[t];
   }
   x_built_ = ps.x;
   y_built_ = ps.y;

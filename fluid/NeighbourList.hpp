@@ -45,14 +45,18 @@ class NeighbourList {
     std::vector<std::uint32_t> members;
     CellGrid grid;
   };
-  template <class Visit>
-  void visitCandidates(const ParticleSet& ps, std::uint32_t i, Visit&& visit) const;
+  /// Writes the neighbours of row i into buf from position `used` on (growing buf as needed);
+  /// returns the new end.
+  std::size_t appendNeighbours(const ParticleSet& ps, std::uint32_t i,
+                               std::vector<std::uint32_t>& buf, std::size_t used) const;
 
   std::vector<Level> levels_;
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> nbr_;
   std::vector<double> x_built_, y_built_;
   std::vector<std::vector<std::uint32_t>> parts_;  // per-thread rows of the last build
+  std::vector<std::size_t> parts_used_;            // entries used in each part
+  std::vector<int> level_of_;                      // h level of each row (scratch)
   double skin_ = 0.0;
   long builds_ = 0;
 };
