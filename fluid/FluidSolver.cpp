@@ -28,14 +28,19 @@ void FluidSolver::updatePressure() {
 void FluidSolver::removeEscaped() {
   const DomainBox& b = prm_.domain;
   const std::size_t n = ps_.fluidCount();
+  auto inside = [&](std::size_t i) {
+    return ps_.x[i] >= b.x_min && ps_.x[i] <= b.x_max && ps_.y[i] >= b.y_min && ps_.y[i] <= b.y_max;
+  };
+  std::size_t n_inside = 0;  // counted first: no allocation in the usual step where none left
+#pragma omp parallel for schedule(static) reduction(+ : n_inside)
+  for (std::size_t i = 0; i < n; ++i)
+    n_inside += inside(i) ? 1 : 0;
+  if (n_inside == n) return;
   std::vector<std::size_t> keep;
-  keep.reserve(n);
+  keep.reserve(n_inside);
   for (std::size_t i = 0; i < n; ++i) {
-    if (ps_.x[i] >= b.x_min && ps_.x[i] <= b.x_max && ps_.y[i] >= b.y_min && ps_.y[i] <= b.y_max) {
-      keep.push_back(i);
-    }
+    if (inside(i)) keep.push_back(i);
   }
-  if (keep.size() == n) return;
   counters_.removed += n - keep.size();
   double kept_mass = 0.0, all_mass = 0.0;
   for (std::size_t i = 0; i < n; ++i)

@@ -8,6 +8,12 @@
 
 namespace slamsph::fluid {
 
+namespace {
+/// Cell size of a level's grid over the reach 2·h_max + skin: half-size cells cut the scanned
+/// candidates from ≈ 9 to ≈ 6.25 reach² per row.
+constexpr double kCellOverReach = 0.5;
+}  // namespace
+
 std::size_t NeighbourList::appendNeighbours(const ParticleSet& ps, std::uint32_t i,
                                             std::vector<std::uint32_t>& buf,
                                             std::size_t used) const {
@@ -67,7 +73,7 @@ void NeighbourList::build(const ParticleSet& ps, double skin) {
     lv.h_max = std::max(lv.h_max, ps.h[k]);
   }
   for (Level& lv : levels_) {
-    lv.grid.build(ps.x, ps.y, ps.h, lv.members, 2.0 * lv.h_max + skin_);
+    lv.grid.build(ps.x, ps.y, ps.h, lv.members, kCellOverReach * (2.0 * lv.h_max + skin_));
   }
 
   // One pass: each thread fills the rows of its static block into its own buffer; the blocks
