@@ -53,7 +53,9 @@ void forEachPairSimd(const NeighbourList& nl, std::size_t n_fluid, const Evaluat
 #pragma omp parallel
   {
     Batch batch;
-#pragma omp for schedule(dynamic, 512)
+    // Static blocks of rows: each thread keeps its half of the particles (and most of their
+    // neighbours) in its own cache; rows cost about the same, so the load stays balanced.
+#pragma omp for schedule(static)
     for (std::size_t i = 0; i < n_fluid; ++i) {
       const auto ri = ev.row(i);
       // One partial sum per lane, added up once per row in lane order.
