@@ -1,5 +1,5 @@
 /// @file main.cpp
-/// The `slamsph` command-line interface: run, check, --version, --help.
+/// The `slamsph` command-line interface: run, check, study, --version, --help.
 
 #include <cstdio>
 #include <cstring>
@@ -11,6 +11,7 @@
 #include "apps/CaseError.hpp"
 #include "apps/CaseLoader.hpp"
 #include "apps/Simulation.hpp"
+#include "apps/Study.hpp"
 #include "apps/Version.hpp"
 
 namespace {
@@ -24,10 +25,12 @@ constexpr const char* kHelp =
     "  slamsph run CASE.toml [--out DIR] [--set key.path=value]... [--threads N] [--quiet]\n"
     "  slamsph run --resume DIR [--threads N] [--quiet]\n"
     "  slamsph check CASE.toml [--set key.path=value]...\n"
-    "  slamsph --version | --help | run --help\n"
+    "  slamsph study STUDY.toml [--jobs N] [--threads N] [--quiet] [--dry-run]\n"
+    "  slamsph --version | --help | run --help | study --help\n"
     "\n"
-    "exit status: 0 success, 2 bad input (case file or command line), 3 the run failed,\n"
-    "  130 / 143 interrupted by SIGINT / SIGTERM (a checkpoint was written: --resume DIR)\n";
+    "exit status: 0 success, 2 bad input (case or study file, command line), 3 the run (or\n"
+    "  some run of a study) failed, 130 / 143 interrupted by SIGINT / SIGTERM (a checkpoint was\n"
+    "  written: --resume DIR, or run the study again)\n";
 
 constexpr const char* kRunHelp =
     "slamsph run CASE.toml [options]\n"
@@ -41,7 +44,19 @@ constexpr const char* kRunHelp =
     "  checkpoint.h5 (output.checkpoint_every_s / _wall_s, and on SIGINT / SIGTERM),\n"
     "  last_good.h5 (a failed run's last sound state)\n";
 
-/// Parsed command line of `run` and `check`.
+constexpr const char* kStudyHelp =
+    "slamsph study STUDY.toml [options]  (format: docs/study-format.md)\n"
+    "  runs every variant of the study's [grid] (with its [set]) of one case, each as\n"
+    "  `slamsph run` in OUT/runs/<index>_<key>=<value>_..., and tabulates them in OUT/study.csv\n"
+    "  (OUT: study.out_dir, default out/studies/<name>); completed runs are skipped, interrupted\n"
+    "  ones resumed, so a stopped study continues where it was\n"
+    "  --jobs N      runs side by side (default: study.jobs, else 1)\n"
+    "  --threads N   OpenMP threads per run (default: cores / jobs)\n"
+    "  --quiet       no progress lines\n"
+    "  --dry-run     print the variants and run folders, run nothing\n"
+    "exit status: 0 every run completed, 2 bad study file, 3 some run failed, 130 interrupted\n";
+
+/// Parsed command line of `run`, `check` and `study`.
 struct CommandLine {
   std::string command;
   std::string case_path;
@@ -51,12 +66,39 @@ struct CommandLine {
   bool quiet = false;
   bool help = false;
   std::string resume_dir;
+  int jobs = 0;          ///< study: --jobs
+  bool dry_run = false;  ///< study: --dry-run
 };
 
 /// A usage error (exit status 2).
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// The value of `option` as a positive integer.
+int positiveInteger(const std::string& option, const std::string& v) {
+  try {
+    std::size_t used = 0;
+    const int n = std::stoi(v, &used);
+    if (used != v.size() || n < 1) throw std::invalid_argument(v);
+    return n;
+  } catch (const std::exception&) {
+    throw UsageError(option + " expects a positive integer, got '" + v + "'");
+  }
+}
+
+/// Options of one command that another command does not take.
+void checkOptionsOf(const CommandLine& cl) {
+  const bool study = cl.command == "study";
+  if (!study && (cl.jobs > 0 || cl.dry_run)) {
+    throw UsageError("--jobs and --dry-run belong to 'study'");
+  }
+  if (study && (!cl.out_dir.empty() || !cl.overrides.empty() || !cl.resume_dir.empty())) {
+    throw UsageError(
+        "'study' takes no --out, --set or --resume: give study.out_dir and [set] in the study "
+        "file");
+  }
+}
 
 CommandLine parse(int argc, char** argv) {
   CommandLine cl;
@@ -75,16 +117,13 @@ CommandLine parse(int argc, char** argv) {
       cl.overrides.push_back(value("--set"));
     else if (a.rfind("--set=", 0) == 0)
       cl.overrides.push_back(a.substr(6));
-    else if (a == "--threads") {
-      const std::string v = value("--threads");
-      try {
-        std::size_t used = 0;
-        cl.threads = std::stoi(v, &used);
-        if (used != v.size() || cl.threads < 1) throw std::invalid_argument(v);
-      } catch (const std::exception&) {
-        throw UsageError("--threads expects a positive integer, got '" + v + "'");
-      }
-    } else if (a == "--resume")
+    else if (a == "--threads")
+      cl.threads = positiveInteger(a, value("--threads"));
+    else if (a == "--jobs")
+      cl.jobs = positiveInteger(a, value("--jobs"));
+    else if (a == "--dry-run")
+      cl.dry_run = true;
+    else if (a == "--resume")
       cl.resume_dir = value("--resume");
     else if (a == "--quiet" || a == "-q")
       cl.quiet = true;
@@ -95,6 +134,7 @@ CommandLine parse(int argc, char** argv) {
     else
       throw UsageError("unexpected argument '" + a + "'");
   }
+  checkOptionsOf(cl);
   if (!cl.resume_dir.empty()) {
     if (cl.command != "run") throw UsageError("--resume belongs to 'run'");
     if (!cl.case_path.empty() || !cl.overrides.empty() || !cl.out_dir.empty()) {
@@ -103,7 +143,10 @@ CommandLine parse(int argc, char** argv) {
     }
     cl.case_path = (std::filesystem::path(cl.resume_dir) / "case.toml").string();
   }
-  if (!cl.help && cl.case_path.empty()) throw UsageError(cl.command + " needs a case file");
+  if (!cl.help && cl.case_path.empty()) {
+    throw UsageError(cl.command +
+                     (cl.command == "study" ? " needs a study file" : " needs a case file"));
+  }
   return cl;
 }
 
@@ -170,6 +213,19 @@ int run(const CommandLine& cl) {
   return 0;
 }
 
+int study(const CommandLine& cl) {
+  slamsph::app::StudyOptions options;
+  options.jobs = cl.jobs;
+  options.threads = cl.threads;
+  options.quiet = cl.quiet;
+  slamsph::app::Study plan(slamsph::app::loadStudy(cl.case_path), options);
+  if (cl.dry_run) {
+    plan.printPlan(stdout);
+    return 0;
+  }
+  return plan.run();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -190,6 +246,10 @@ int main(int argc, char** argv) {
     if (cl.command == "check") {
       if (cl.help) return std::fputs(kHelp, stdout), 0;
       return check(cl);
+    }
+    if (cl.command == "study") {
+      if (cl.help) return std::fputs(kStudyHelp, stdout), 0;
+      return study(cl);
     }
     throw UsageError("unknown command '" + cl.command + "'");
   } catch (const CaseError& e) {
