@@ -32,3 +32,9 @@ if(SLAMSPH_CLANGXX)
 else()
   message(WARNING "clang++ not found: the fuzz_case_loader test is left out (scripts/install-deps)")
 endif()
+
+# The validation report's arithmetic (order of convergence, Pareto front, knee) on constructed
+# study tables (tools/test_validation_report.py); needs python3 with numpy and matplotlib.
+add_test(NAME validation_report COMMAND /usr/bin/python3
+         ${CMAKE_SOURCE_DIR}/tools/test_validation_report.py)
+set_tests_properties(validation_report PROPERTIES LABELS unit TIMEOUT 300)

@@ -12,7 +12,7 @@ equal axes, and writes one PNG per snapshot.
 
 Output defaults to OUT_DIR/plots/, files named <field>_<snapshot>.png. Exit status 2 on a missing or
 malformed file. The functions read_snapshot_list and read_snapshot are also used by
-tools/dambreak_front.py.
+tools/dambreak_front.py, plot_after_contact by tools/validation_report.py.
 """
 
 import argparse
@@ -201,6 +201,23 @@ def plot_snapshot(data, name, field, png, opts):
     fig.tight_layout()
     fig.savefig(png)
     plt.close(fig)
+
+
+def plot_after_contact(out_dir, times, png_dir, t0=0.0, field="p", window=None, dpi=120):
+    """Plot the snapshots nearest the run times t0 + t, t in `times` (s after first contact t0).
+
+    Writes png_dir/<field>_<t in ms>ms_<snapshot>.png; returns [(t, snapshot name, its time_s,
+    png, whether t0 + t lies after the last snapshot)]. Raises FieldsFileError."""
+    path = fields_path(out_dir)
+    snaps = read_snapshot_list(path)
+    opts = argparse.Namespace(window=window, clim=None, marker_size=None, cmap="viridis", dpi=dpi)
+    out = []
+    for t in times:
+        name, time_s = min(snaps, key=lambda s: abs(s[1] - (t0 + t)))
+        png = Path(png_dir) / f"{field}_{t * 1e3:g}ms_{name}.png"
+        plot_snapshot(read_snapshot(path, name), name, field, png, opts)
+        out.append((t, name, time_s, png, t0 + t > snaps[-1][1]))
+    return out
 
 
 def parse_args(argv):
