@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "apps/AtomicFile.hpp"
+#include "apps/TextUtil.hpp"
 #include "apps/Version.hpp"
 
 namespace slamsph::app {
@@ -45,25 +46,6 @@ std::size_t utf8SequenceLength(const std::string& s, std::size_t i) {
   }
   if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
   return len;
-}
-
-/// Appends code point `cp` to `out` as UTF-8.
-void appendUtf8(std::string& out, unsigned cp) {
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
 }
 
 /// One value of a flat JSON object.
@@ -241,12 +223,9 @@ class FlatJsonParser {
 };
 
 JsonValue readJsonValue(const std::string& path, const std::string& key) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  const std::map<std::string, JsonValue> values = FlatJsonParser(text, path).parse();
+  const std::optional<std::string> text = readTextFile(path);
+  if (!text) throw std::runtime_error("cannot read " + path);
+  const std::map<std::string, JsonValue> values = FlatJsonParser(*text, path).parse();
   const auto it = values.find(key);
   if (it == values.end()) throw std::runtime_error(path + ": no key \"" + key + "\"");
   return it->second;

@@ -21,6 +21,7 @@
 #include "apps/AtomicFile.hpp"
 #include "apps/SignalGuard.hpp"
 #include "apps/StudyJson.hpp"
+#include "apps/TextUtil.hpp"
 
 namespace slamsph::app {
 namespace {
@@ -32,11 +33,9 @@ constexpr auto kPollInterval = std::chrono::milliseconds(20);
 /// Longest piece of a run's log quoted in a progress line.
 constexpr std::size_t kMaxQuoted = 300;
 
+/// The content of the file `path` ("" when it cannot be read).
 std::string readText(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
+  return readTextFile(path).value_or("");
 }
 
 /// The last non-blank line of the file `path` ("" when none).

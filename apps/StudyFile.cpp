@@ -17,6 +17,7 @@
 #include "apps/CaseWriter.hpp"
 #include "apps/RunReport.hpp"
 #include "apps/TableReader.hpp"
+#include "apps/TextUtil.hpp"
 
 namespace slamsph::app {
 namespace {
@@ -343,11 +344,9 @@ std::string safeFolderName(const std::string& text) {
 }
 
 StudySpec loadStudy(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw CaseError({path, 0, "", "cannot open the study file"});
-  std::ostringstream text;
-  text << file.rdbuf();
-  const std::string contents = text.str();
+  const std::optional<std::string> read = readTextFile(path);
+  if (!read) throw CaseError({path, 0, "", "cannot open the study file"});
+  const std::string& contents = *read;
   toml::table table;
   try {
     table = toml::parse(std::string_view(contents), std::string_view(path));

@@ -1,6 +1,7 @@
 /// @file StudyJson.cpp
 /// Recursive-descent JSON reader that keeps only the numeric and string leaves.
 #include "apps/StudyJson.hpp"
+#include "apps/TextUtil.hpp"
 
 #include <charconv>
 #include <fstream>
@@ -13,25 +14,6 @@ namespace {
 
 /// Nesting deeper than this is rejected (no stack exhaustion on hostile input).
 constexpr int kMaxDepth = 64;
-
-/// Appends code point `cp` to `out` as UTF-8.
-void appendUtf8(std::string& out, unsigned cp) {
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
-}
 
 /// Parses one document into a FlatJson.
 class JsonFlattener {
@@ -223,11 +205,9 @@ FlatJson flattenJson(const std::string& text, const std::string& source) {
 }
 
 FlatJson readFlatJson(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw std::runtime_error("cannot read " + path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return flattenJson(text.str(), path);
+  const std::optional<std::string> text = readTextFile(path);
+  if (!text) throw std::runtime_error("cannot read " + path);
+  return flattenJson(*text, path);
 }
 
 }  // namespace slamsph::app
