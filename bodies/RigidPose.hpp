@@ -19,12 +19,14 @@ struct Pose2 {
   Vec2 origin() const { return {x, y}; }
   /// Rotates a body-frame vector into world axes: R(theta)·v (no translation).
   Vec2 rotate(const Vec2& v) const {
+    if (theta == 0.0) return v;  // exact (cos 0 = 1, sin 0 = 0) and skips sincos per particle
     const double c = std::cos(theta);
     const double s = std::sin(theta);
     return {c * v.x - s * v.y, s * v.x + c * v.y};
   }
   /// Rotates a world vector into body axes: R(theta)ᵀ·v (inverse of rotate).
   Vec2 rotateToBody(const Vec2& v) const {
+    if (theta == 0.0) return v;  // exact, as in rotate()
     const double c = std::cos(theta);
     const double s = std::sin(theta);
     return {c * v.x + s * v.y, -s * v.x + c * v.y};

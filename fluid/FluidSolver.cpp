@@ -224,7 +224,7 @@ double FluidSolver::stableTimeStep() const {
   double dt = std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(static) reduction(min : dt)
   for (std::size_t i = 0; i < n; ++i) {
-    const double speed = std::hypot(ps_.vx[i], ps_.vy[i]);
+    const double speed = std::sqrt(ps_.vx[i] * ps_.vx[i] + ps_.vy[i] * ps_.vy[i]);
     dt = std::min(dt, ps_.h[i] / (ps_.c[i] + speed));
   }
   return prm_.cfl * dt;

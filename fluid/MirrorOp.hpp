@@ -30,7 +30,7 @@ struct MirrorOp {
   /// Signed distance of (x, y) to the wall, positive on the fluid side (circle: fluid inside).
   double signedDistance(double x, double y) const {
     if (kind == Kind::Line) return (x - px) * nx + (y - py) * ny;
-    return radius - std::hypot(x - px, y - py);
+    return radius - std::sqrt((x - px) * (x - px) + (y - py) * (y - py));
   }
 
   /// Area ratio of the image of a small patch at (x, y): 1 across a line; (2R − r)/r across a
@@ -39,7 +39,7 @@ struct MirrorOp {
   /// source density (Σ m_j/ρ_j W_ij stays complete at a curved wall).
   double jacobian(double x, double y) const {
     if (kind == Kind::Line) return 1.0;
-    const double r = std::hypot(x - px, y - py);
+    const double r = std::sqrt((x - px) * (x - px) + (y - py) * (y - py));
     return r > 0.0 ? (2.0 * radius - r) / r : 1.0;
   }
 
@@ -50,7 +50,7 @@ struct MirrorOp {
       d = (x - px) * nx + (y - py) * ny;
     } else {
       const double rx = x - px, ry = y - py;
-      const double r = std::hypot(rx, ry);
+      const double r = std::sqrt(rx * rx + ry * ry);
       // Inward normal −r̂; at the exact centre any direction is as good as another.
       ux = r > 0.0 ? -rx / r : 0.0;
       uy = r > 0.0 ? -ry / r : 1.0;

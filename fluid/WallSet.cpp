@@ -198,6 +198,9 @@ bool WallSet::insideHull(int k, double x, double y) const {
   const double gx = x - hull.motion.pose.x, gy = y - hull.motion.pose.y;
   if (gx * gx + gy * gy > hull.radius * hull.radius) return false;  // bounding circle about G
   const Vec2 p = hull.motion.pose.toBody({x, y});
+  const Vec2& lo = hull.polygon.boxMin();
+  const Vec2& hi = hull.polygon.boxMax();
+  if (p.x < lo.x || p.x > hi.x || p.y < lo.y || p.y > hi.y) return false;  // outside the box
   const auto& v = hull.polygon.vertices();
   bool inside = false;
   for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {

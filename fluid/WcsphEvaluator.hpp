@@ -103,8 +103,8 @@ struct WcsphEvaluator {
   struct Batch {
     static constexpr std::uint32_t kSize = 32;  ///< slots, a multiple of kLanes (rows: 20-30)
     alignas(64) double x[kSize], y[kSize], vx[kSize], vy[kSize], h[kSize], inv_h[kSize];
-    alignas(64) double m[kSize], pr2[kSize], c[kSize], rho[kSize], vol[kSize], kscale[kSize];
-  };
+    alignas(64) double m[kSize], pr2[kSize], c[kSize], rho[kSize], vol[kSize];
+  };  // no kscale: three multiplications in pair() cost less than copying it
 
   /// Row i's own data, read once per row.
   PairRow row(std::size_t i) const { return in.rows[i]; }
@@ -123,7 +123,6 @@ struct WcsphEvaluator {
     b.c[l] = r.c;
     b.rho[l] = r.rho;
     b.vol[l] = r.vol;
-    b.kscale[l] = r.kscale;
   }
 
   /// Fills slot l with neighbour j at zero mass and volume: every term of pair() vanishes.
@@ -135,12 +134,27 @@ struct WcsphEvaluator {
 
   /// Contribution of the neighbour in slot l to row i: (dρ_i/dt, a_x, a_y).
   PairSums pair(const PairRow& ri, const Batch& b, std::uint32_t l) const {
-    const PairRowView rj{b.x[l], b.y[l],   b.vx[l], b.vy[l],  b.h[l],   b.inv_h[l],
-                         b.m[l], b.pr2[l], b.c[l],  b.rho[l], b.vol[l], b.kscale[l]};
+    const PairRowView rj{b.x[l], b.y[l],     b.vx[l],  b.vy[l],
+                         b.h[l], b.inv_h[l], b.m[l],   b.pr2[l],
+                         b.c[l], b.rho[l],   b.vol[l], CubicSplineKernel::gradScale(b.inv_h[l])};
     const double dx = ri.x - rj.x, dy = ri.y - rj.y;
     const double r2 = dx * dx + dy * dy;
-    const double inv_r = 1.0 / std::sqrt(r2);
-    const double r = r2 * inv_r;
+    const double r = std::sqrt(r2);
+    const double hb = 0.5 * (ri.h + rj.h);
+    // The three reciprocals the terms need (1/r, 1/(r² + 0.01·h̄²), 1/(ρ_i + ρ_j)) from one
+    // division: a vector division costs several times a multiplication.
+    double inv_r, inv_den = 0.0, inv_rho_sum = 0.0;
+    if constexpr (kViscosity || kDiffusion) {
+      const double den = r2 + 0.01 * hb * hb;
+      const double rho_sum = ri.rho + rj.rho;
+      const double r_den = r * den;
+      const double inv_all = 1.0 / (r_den * rho_sum);
+      inv_r = den * rho_sum * inv_all;
+      inv_den = r * rho_sum * inv_all;
+      inv_rho_sum = r_den * inv_all;
+    } else {
+      inv_r = 1.0 / r;
+    }
     const double fi = CubicSplineKernel::gradFactorSelect(r, inv_r, ri.h, ri.inv_h, ri.kscale);
     const double fj = CubicSplineKernel::gradFactorSelect(r, inv_r, rj.h, rj.inv_h, rj.kscale);
     const double mj = rj.m;
@@ -149,21 +163,17 @@ struct WcsphEvaluator {
     PairSums c;
     // Continuity (18), gather form: dρ_i/dt = Σ m_j (v_i − v_j)·∇W(x_ij, h_i).
     c.s0 = mj * vdotr * fi;
-    const double hb = 0.5 * (ri.h + rj.h);
     // Momentum (26): −Σ m_j (P_i/ρ_i² ∇W(x_ij, h_i) + P_j/ρ_j² ∇W(x_ij, h_j)) + viscosity (14).
     double coef = ri.pr2 * fi + rj.pr2 * fj;
-    if constexpr (kViscosity || kDiffusion) {
-      const double inv_den = 1.0 / (r2 + 0.01 * hb * hb);
-      if constexpr (kViscosity) {
-        // Monaghan Π_ij (14) when the pair approaches, pair means of h, c, ρ, ε = 0.01.
-        const double mu = hb * vdotr * inv_den;
-        const double pi_ij = -in.alpha * (ri.c + rj.c) * mu / (ri.rho + rj.rho);
-        coef += vdotr < 0.0 ? pi_ij * 0.5 * (fi + fj) : 0.0;
-      }
-      if constexpr (kDiffusion) {
-        // Molteni & Colagrossi 2009: 2δ h c0 Σ (ρ_j − ρ_i) (x_ji·∇_iW)/(r² + 0.01h²) V_j.
-        c.s0 += 2.0 * in.delta_c0 * hb * (rj.rho - ri.rho) * (-fi * r2) * inv_den * rj.vol;
-      }
+    if constexpr (kViscosity) {
+      // Monaghan Π_ij (14) when the pair approaches, pair means of h, c, ρ, ε = 0.01.
+      const double mu = hb * vdotr * inv_den;
+      const double pi_ij = -in.alpha * (ri.c + rj.c) * mu * inv_rho_sum;
+      coef += vdotr < 0.0 ? pi_ij * 0.5 * (fi + fj) : 0.0;
+    }
+    if constexpr (kDiffusion) {
+      // Molteni & Colagrossi 2009: 2δ h c0 Σ (ρ_j − ρ_i) (x_ji·∇_iW)/(r² + 0.01h²) V_j.
+      c.s0 += 2.0 * in.delta_c0 * hb * (rj.rho - ri.rho) * (-fi * r2) * inv_den * rj.vol;
     }
     c.s1 = -mj * coef * dx;
     c.s2 = -mj * coef * dy;
