@@ -99,7 +99,9 @@ struct TimeConfig {
 /// `[neighbours]`: cell grid + Verlet list.
 struct NeighbourConfig {
   double skin_over_h0 = 0.3;  ///< Verlet skin as a multiple of h0 [-]
-  int sort_every = 10;        ///< reorder particles by cell every N list rebuilds
+  /// Largest velocity-scaled skin, as a multiple of the base skin [-]; 1 = one skin for all.
+  double skin_velocity_max = 4.0;
+  int sort_every = 10;  ///< reorder particles by cell every N list rebuilds
 };
 
 /// `[output]`: what is written, and how often.

@@ -159,6 +159,10 @@ TimeConfig readTime(TableReader reader) {
 NeighbourConfig readNeighbours(TableReader reader) {
   NeighbourConfig neighbours;
   readNonNegative(reader, "skin_over_h0", neighbours.skin_over_h0);
+  if (reader.read("skin_velocity_max", neighbours.skin_velocity_max)) {
+    reader.expect(neighbours.skin_velocity_max >= 1.0 && neighbours.skin_velocity_max <= 100.0,
+                  "skin_velocity_max", "a number in [1, 100]");
+  }
   if (reader.read("sort_every", neighbours.sort_every)) {
     reader.expect(neighbours.sort_every >= 1, "sort_every", "an integer >= 1");
   }

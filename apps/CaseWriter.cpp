@@ -99,6 +99,7 @@ void writeTimeNeighboursOutputRun(std::ostream& out, const CaseConfig& config) {
   writeInteger(out, "max_steps", config.time.max_steps);
   out << "\n[neighbours]\n";
   writeNumber(out, "skin_over_h0", config.neighbours.skin_over_h0);
+  writeNumber(out, "skin_velocity_max", config.neighbours.skin_velocity_max);
   writeInteger(out, "sort_every", config.neighbours.sort_every);
   out << "\n[output]\n";
   writeNumber(out, "fields_every_s", config.output.fields_every_s);

@@ -71,6 +71,7 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     h5::writeInt64s(fl.get(), "id", f.id, fw);
     h5::writeDoubles(fl.get(), "x_built", f.x_built, 1, fw);
     h5::writeDoubles(fl.get(), "y_built", f.y_built, 1, fw);
+    h5::writeDoubles(fl.get(), "s_built", f.s_built, 1, fw);
     h5::writeDoubles(fl.get(), "hull_pose_built", flattenPoses(f.hull_pose_built), 3, fw);
     h5::writeDoubleAttribute(fl.get(), "builds_since_sort",
                              static_cast<double>(f.builds_since_sort), fw);
@@ -115,6 +116,9 @@ Checkpoint readCheckpoint(const std::string& path) {
   f.id = h5::readInt64s(fl.get(), "id", fw);
   f.x_built = h5::readDoubles(fl.get(), "x_built", fw);
   f.y_built = h5::readDoubles(fl.get(), "y_built", fw);
+  if (H5Lexists(fl.get(), "s_built", H5P_DEFAULT) > 0) {
+    f.s_built = h5::readDoubles(fl.get(), "s_built", fw);
+  }
   const std::vector<double> poses = h5::readDoubles(fl.get(), "hull_pose_built", fw);
   for (std::size_t k = 0; k + 2 < poses.size(); k += 3)
     f.hull_pose_built.push_back({poses[k], poses[k + 1], poses[k + 2]});
@@ -125,7 +129,8 @@ Checkpoint readCheckpoint(const std::string& path) {
   const std::size_t n = f.x.size();
   if (f.y.size() != n || f.vx.size() != n || f.vy.size() != n || f.rho.size() != n ||
       f.h.size() != n || f.m.size() != n || f.id.size() != n ||
-      (!f.x_built.empty() && (f.x_built.size() != n || f.y_built.size() != n))) {
+      (!f.x_built.empty() && (f.x_built.size() != n || f.y_built.size() != n)) ||
+      (!f.s_built.empty() && f.s_built.size() != n)) {
     throw std::runtime_error(path + ": the fluid datasets differ in length");
   }
   h5::Handle bo = h5::checked(H5Gopen2(file.get(), "bodies", H5P_DEFAULT), H5Gclose, what);

@@ -20,6 +20,7 @@ fluid::FluidParams fluidParams(const CaseConfig& cfg) {
                            ? fluid::GhostPressure::Hydrostatic
                            : fluid::GhostPressure::Copy;
   prm.skin = cfg.neighbours.skin_over_h0 * cfg.fluid.h0_m;
+  prm.skin_velocity_max = cfg.neighbours.skin_velocity_max;
   prm.sort_every = cfg.neighbours.sort_every;
   prm.cfl = cfg.time.cfl;
   prm.domain = domainBox(cfg);

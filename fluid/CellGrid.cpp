@@ -9,12 +9,13 @@ namespace slamsph::fluid {
 
 void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
                      const std::vector<double>& h, const std::vector<std::uint32_t>& members,
-                     double cell) {
+                     double cell, const std::vector<double>* s) {
   cell_ = cell;
   sorted_.clear();
   xs_.clear();
   ys_.clear();
   hs_.clear();
+  ss_.clear();
   if (members.empty()) {
     nx_ = ny_ = 0;
     start_.assign(1, 0);
@@ -53,6 +54,7 @@ void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
   xs_.resize(n);
   ys_.resize(n);
   hs_.resize(n);
+  if (s != nullptr) ss_.resize(n);
   fill_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t m = 0; m < n; ++m) {
     const std::uint32_t k = members[m];
@@ -61,6 +63,7 @@ void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
     xs_[slot] = x[k];
     ys_[slot] = y[k];
     hs_[slot] = h[k];
+    if (s != nullptr) ss_[slot] = (*s)[k];
   }
 }
 

@@ -12,9 +12,11 @@ namespace slamsph::fluid {
 /// the cells of one grid row as one contiguous range.
 class CellGrid {
  public:
-  /// Builds the grid of cell size `cell` over the points `members` (indices into x, y, h).
+  /// Builds the grid of cell size `cell` over the points `members` (indices into x, y, h and,
+  /// when given, the per-point skins `s`).
   void build(const std::vector<double>& x, const std::vector<double>& y,
-             const std::vector<double>& h, const std::vector<std::uint32_t>& members, double cell);
+             const std::vector<double>& h, const std::vector<std::uint32_t>& members, double cell,
+             const std::vector<double>* s = nullptr);
 
   /// Cell size [m].
   double cellSize() const { return cell_; }
@@ -38,6 +40,8 @@ class CellGrid {
   const std::vector<double>& sortedY() const { return ys_; }
   /// Smoothing lengths of the members in sorted() order [m].
   const std::vector<double>& sortedH() const { return hs_; }
+  /// Skins of the members in sorted() order (empty unless build() was given them) [m].
+  const std::vector<double>& sortedSkin() const { return ss_; }
   /// True when the grid holds no point.
   bool empty() const { return sorted_.empty(); }
 
@@ -46,7 +50,7 @@ class CellGrid {
   int nx_ = 0, ny_ = 0;
   std::vector<std::uint32_t> start_;
   std::vector<std::uint32_t> sorted_;
-  std::vector<double> xs_, ys_, hs_;
+  std::vector<double> xs_, ys_, hs_, ss_;
   std::vector<std::uint32_t> cell_of_, fill_;  // scratch, kept between builds
 };
 

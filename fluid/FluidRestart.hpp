@@ -26,6 +26,9 @@ struct FluidRestart {
   /// Fluid positions at the last list build, same rows (empty: a rebuild is due anyway).
   std::vector<double> x_built;
   std::vector<double> y_built;  ///< see x_built
+  /// Fluid skins of the last list build [m] (empty in checkpoints older than the
+  /// velocity-scaled skin: the skins are then recomputed from the current velocities).
+  std::vector<double> s_built;
   /// Hull poses at the last list build, one per hull.
   std::vector<bodies::Pose2> hull_pose_built;
   long builds_since_sort = 0;  ///< list builds since the last reordering by cell

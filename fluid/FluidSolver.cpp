@@ -70,8 +70,13 @@ void FluidSolver::rebuild(bool allow_reorder) {
       ps_.permuteFluid(order);
     }
   }
-  ghosts_.select(ps_, walls_, prm_.skin, ghost_opt_);
-  nl_.build(ps_, prm_.skin);
+  rowSkins();
+  ghosts_.select(ps_, walls_, skins_, ghost_opt_);
+  skins_.resize(ps_.size());  // a ghost moves with its source: it takes the source's skin
+  for (std::size_t g = 0; g < ghosts_.ghosts().size(); ++g) {
+    skins_[ps_.fluidCount() + g] = skins_[ghosts_.ghosts()[g].source];
+  }
+  nl_.build(ps_, skins_);
   ghost_hull_.resize(ghosts_.ghosts().size());
   for (std::size_t g = 0; g < ghost_hull_.size(); ++g) {
     ghost_hull_[g] = walls_.hullOf(static_cast<std::size_t>(ghosts_.ghosts()[g].first));
@@ -80,6 +85,7 @@ void FluidSolver::rebuild(bool allow_reorder) {
   for (std::size_t k = 0; k < walls_.hullCount(); ++k) {
     hull_pose_built_.push_back(walls_.hullMotion(static_cast<int>(k)).pose);
   }
+  selectNearWalls();
   force_rebuild_ = false;
 }
 
@@ -116,17 +122,70 @@ bool FluidSolver::hullsMovedTooFar() const {
   return false;
 }
 
+void FluidSolver::rowSkins() {
+  // Velocity-scaled skin: a row faster than the 99th percentile of the fluid speeds gets a skin
+  // in proportion to its speed (up to skin_velocity_max times the base skin), so that the few
+  // fastest particles (jet tips) no longer set how often the whole list is rebuilt; the list
+  // stays exact (NeighbourList: each row is checked against its own skin).
+  const std::size_t n = ps_.fluidCount();
+  if (restart_skins_.size() == n) {
+    skins_ = restart_skins_;
+    return;
+  }
+  skins_.assign(n, prm_.skin);
+  if (prm_.skin_velocity_max <= 1.0 || n == 0) return;
+  speeds_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    speeds_[i] = std::sqrt(ps_.vx[i] * ps_.vx[i] + ps_.vy[i] * ps_.vy[i]);
+  std::vector<double>& sorted = speed_order_;
+  sorted = speeds_;
+  const std::size_t k = n - 1 - n / 100;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
+  const double v_ref = sorted[k];
+  if (!(v_ref > 0.0)) return;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    skins_[i] = prm_.skin * std::clamp(speeds_[i] / v_ref, 1.0, prm_.skin_velocity_max);
+}
+
+void FluidSolver::selectNearWalls() {
+  // Until the next build a row moves by less than s_i/2 (NeighbourList::needsRebuild) plus
+  // one stage's displacement (≪ s_i/2 under the CFL step), and a hull by less than skin/2 ≤ s_i/2
+  // (hullsMovedTooFar): a row farther than 2·s_i + h_i from every wall cannot cross one.
+  const std::size_t n = ps_.fluidCount();
+  near_flag_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    near_flag_[i] = walls_.mayCross(ps_.x[i], ps_.y[i], 2.0 * skins_[i] + ps_.h[i]) ? 1 : 0;
+  }
+  near_walls_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (near_flag_[i]) near_walls_.push_back(static_cast<std::uint32_t>(i));
+  }
+}
+
 void FluidSolver::pushOutOfWalls() {
   if (!prm_.wall_push_out || walls_.size() == 0) return;
-  const std::size_t n = ps_.fluidCount();
   const int hulls = static_cast<int>(walls_.hullCount());
-  std::size_t moved = 0;
-#pragma omp parallel for schedule(static) reduction(+ : moved)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (walls_.pushOutOfFixedWalls(ps_.x[i], ps_.y[i], ps_.vx[i], ps_.vy[i])) ++moved;
+  auto pushOut = [&](std::size_t i) {
+    std::size_t moved = walls_.pushOutOfFixedWalls(ps_.x[i], ps_.y[i], ps_.vx[i], ps_.vy[i]);
     for (int k = 0; k < hulls; ++k) {
-      if (walls_.pushOutOfHull(k, ps_.x[i], ps_.y[i], ps_.vx[i], ps_.vy[i])) ++moved;
+      moved += walls_.pushOutOfHull(k, ps_.x[i], ps_.y[i], ps_.vx[i], ps_.vy[i]);
     }
+    return moved;
+  };
+  std::size_t moved = 0;
+  if (force_rebuild_ || nl_.builds() == 0) {  // rows renumbered or never selected: all rows
+    const std::size_t n = ps_.fluidCount();
+#pragma omp parallel for schedule(static) reduction(+ : moved)
+    for (std::size_t i = 0; i < n; ++i)
+      moved += pushOut(i);
+  } else {
+    const std::size_t m = near_walls_.size();
+#pragma omp parallel for schedule(static) reduction(+ : moved)
+    for (std::size_t k = 0; k < m; ++k)
+      moved += pushOut(near_walls_[k]);
   }
   counters_.pushed_out += moved;
 }
@@ -276,6 +335,7 @@ FluidRestart FluidSolver::restartState() const {
   if (!force_rebuild_ && nl_.builds() > 0 && nl_.builtX().size() >= n) {
     r.x_built.assign(nl_.builtX().begin(), nl_.builtX().begin() + n);
     r.y_built.assign(nl_.builtY().begin(), nl_.builtY().begin() + n);
+    r.s_built.assign(nl_.builtSkins().begin(), nl_.builtSkins().begin() + n);
     r.hull_pose_built = hull_pose_built_;
   }
   r.builds_since_sort = nl_.builds() - last_sort_build_;
@@ -319,7 +379,9 @@ void FluidSolver::restore(const FluidRestart& r) {
     }
     std::copy(r.x_built.begin(), r.x_built.end(), ps_.x.begin());
     std::copy(r.y_built.begin(), r.y_built.end(), ps_.y.begin());
+    restart_skins_ = r.s_built;  // the skins of that build, not those of the current speeds
     rebuild(false);
+    restart_skins_.clear();
     std::copy(r.x.begin(), r.x.end(), ps_.x.begin());
     std::copy(r.y.begin(), r.y.end(), ps_.y.begin());
     for (std::size_t k = 0; k < now.size(); ++k)

@@ -27,8 +27,11 @@ struct FluidParams {
   double alpha = 0.0;    ///< Monaghan α (14); 0 switches viscosity off
   double delta = 0.0;    ///< Molteni-Colagrossi δ; 0 switches density diffusion off
   double skin = 0.0;     ///< Verlet skin [m]
-  int sort_every = 10;   ///< reorder by cell every N list builds
-  double cfl = 0.23;     ///< K of the time step (15)
+  /// Largest skin of a fast particle as a multiple of `skin` (velocity-scaled skin, see
+  /// FluidSolver::rowSkins); 1 gives every particle the same skin.
+  double skin_velocity_max = 4.0;
+  int sort_every = 10;                                 ///< reorder by cell every N list builds
+  double cfl = 0.23;                                   ///< K of the time step (15)
   GhostPressure ghost_pressure = GhostPressure::Copy;  ///< ghost pressure rule
   /// Put fluid particles that crossed a tank wall or into a hull back (mirror position,
   /// reflected normal velocity) before each evaluation: mirror ghosts repel a particle less the
@@ -123,6 +126,8 @@ class FluidSolver {
   void rebuild(bool allow_reorder);
   void removeEscaped();
   void pushOutOfWalls();
+  void selectNearWalls();
+  void rowSkins();
   bool hullsMovedTooFar() const;
 
   FluidParams prm_;
@@ -138,6 +143,11 @@ class FluidSolver {
   GhostOptions ghost_opt_;
   std::vector<bodies::Pose2> hull_pose_built_;  // hull poses at the last list build
   std::vector<int> ghost_hull_;                 // hull of each ghost row, −1 for tank walls
+  std::vector<std::uint32_t> near_walls_;       // rows that may cross a wall before the next build
+  std::vector<char> near_flag_;                 // scratch of the selection above
+  std::vector<double> skins_;                   // skin of every row at the last build [m]
+  std::vector<double> speeds_, speed_order_;    // scratch of rowSkins()
+  std::vector<double> restart_skins_;           // fluid skins to rebuild with on a restart
   bool force_rebuild_ = true;
   long last_sort_build_ = -1000000;  // list build count at the last reordering
 };

@@ -13,7 +13,7 @@ bool GhostBuilder::keep(const ParticleSet& ps, const WallSet& walls, std::size_t
   return false;
 }
 
-void GhostBuilder::select(ParticleSet& ps, const WallSet& walls, double skin,
+void GhostBuilder::select(ParticleSet& ps, const WallSet& walls, const std::vector<double>& skins,
                           const GhostOptions& opt) {
   refs_.clear();
   dropped_ = 0;
@@ -21,7 +21,7 @@ void GhostBuilder::select(ParticleSet& ps, const WallSet& walls, double skin,
   const std::size_t n_walls = walls.size();
   std::vector<char> near(n_walls);
   for (std::size_t i = 0; i < n_fluid; ++i) {
-    const double reach = 2.0 * ps.h[i] + skin;
+    const double reach = 2.0 * ps.h[i] + skins[i];
     for (std::size_t k = 0; k < n_walls; ++k) {
       near[k] = false;
       if (!walls.mayReach(k, ps.x[i], ps.y[i], reach)) continue;

@@ -34,15 +34,17 @@ struct GhostOptions {
 
 /// Creates the ghost rows of a ParticleSet and refreshes them from their sources.
 ///
-/// At each neighbour-list build, every fluid particle within `reach` = 2h_i + skin of a wall it
-/// faces gets one ghost per such wall, plus the doubly mirrored image at a concave corner it is
-/// near to both walls of; on a hull, an image is kept only where its face is the nearest part
+/// At each neighbour-list build, every fluid particle within `reach` = 2h_i + s_i (s_i its skin) of
+/// a wall it faces gets one ghost per such wall, plus the doubly mirrored image at a concave corner
+/// it is near to both walls of; on a hull, an image is kept only where its face is the nearest part
 /// of the hull (WallSet::imageBelongs). The ghost count and sources are then fixed until the next
 /// build; each Runge-Kutta stage only refreshes positions, velocities and the copied P, ρ, c, h, m.
 class GhostBuilder {
  public:
   /// Chooses the ghosts for the current fluid positions and resizes the ghost rows.
-  void select(ParticleSet& ps, const WallSet& walls, double skin, const GhostOptions& opt);
+  /// `skins` holds the skin of every fluid row [m].
+  void select(ParticleSet& ps, const WallSet& walls, const std::vector<double>& skins,
+              const GhostOptions& opt);
   /// Refreshes every ghost row from its source (after the fluid state changed).
   void refresh(ParticleSet& ps, const WallSet& walls, const GhostOptions& opt) const;
   /// The ghosts and their sources.

@@ -17,16 +17,17 @@ constexpr double kCellOverReach = 0.5;
 std::size_t NeighbourList::appendNeighbours(const ParticleSet& ps, std::uint32_t i,
                                             std::vector<std::uint32_t>& buf,
                                             std::size_t used) const {
-  const double xi = ps.x[i], yi = ps.y[i], hi = ps.h[i];
+  const double xi = ps.x[i], yi = ps.y[i], hi = ps.h[i], si = 0.5 * s_built_[i];
   for (const Level& lv : levels_) {
     if (lv.grid.empty()) continue;
-    const double reach = 2.0 * std::max(hi, lv.h_max) + skin_;
+    const double reach = 2.0 * std::max(hi, lv.h_max) + si + 0.5 * lv.s_max;
     const int cx0 = lv.grid.column(xi - reach), cx1 = lv.grid.column(xi + reach);
     const int cy0 = lv.grid.row(yi - reach), cy1 = lv.grid.row(yi + reach);
     const std::uint32_t* sorted = lv.grid.sorted().data();
     const double* xs = lv.grid.sortedX().data();
     const double* ys = lv.grid.sortedY().data();
     const double* hs = lv.grid.sortedH().data();
+    const double* ss = lv.grid.sortedSkin().data();
     for (int cy = cy0; cy <= cy1; ++cy) {
       // The cells cx0..cx1 of one grid row are one contiguous range of the sorted members.
       const std::uint32_t b = lv.grid.cellBegin(cx0, cy), e = lv.grid.cellEnd(cx1, cy);
@@ -34,7 +35,7 @@ std::size_t NeighbourList::appendNeighbours(const ParticleSet& ps, std::uint32_t
       std::uint32_t* out = buf.data();
       for (std::uint32_t s = b; s < e; ++s) {
         const double dx = xi - xs[s], dy = yi - ys[s];
-        const double cut = 2.0 * std::max(hi, hs[s]) + skin_;
+        const double cut = 2.0 * std::max(hi, hs[s]) + si + 0.5 * ss[s];
         // Branch-free append: every candidate is written, only an accepted one is kept.
         out[used] = sorted[s];
         used += static_cast<std::size_t>((dx * dx + dy * dy < cut * cut) & (sorted[s] != i));
@@ -45,7 +46,15 @@ std::size_t NeighbourList::appendNeighbours(const ParticleSet& ps, std::uint32_t
 }
 
 void NeighbourList::build(const ParticleSet& ps, double skin) {
-  skin_ = skin;
+  s_built_.assign(ps.size(), skin);
+  build(ps, s_built_);
+}
+
+void NeighbourList::build(const ParticleSet& ps, const std::vector<double>& skins) {
+  if (&skins != &s_built_) s_built_ = skins;
+  skin_ = 0.0;
+  for (const double s : s_built_)
+    skin_ = std::max(skin_, s);
   ++builds_;
   const std::size_t n_rows = ps.size();
   const std::size_t n_fluid = ps.fluidCount();
@@ -65,15 +74,18 @@ void NeighbourList::build(const ParticleSet& ps, double skin) {
   levels_.resize(static_cast<std::size_t>(n_levels));  // grids and member lists keep capacity
   for (Level& lv : levels_) {
     lv.h_max = 0.0;
+    lv.s_max = 0.0;
     lv.members.clear();
   }
   for (std::size_t k = 0; k < n_rows; ++k) {
     Level& lv = levels_[static_cast<std::size_t>(level_of_[k])];
     lv.members.push_back(static_cast<std::uint32_t>(k));
     lv.h_max = std::max(lv.h_max, ps.h[k]);
+    lv.s_max = std::max(lv.s_max, s_built_[k]);
   }
   for (Level& lv : levels_) {
-    lv.grid.build(ps.x, ps.y, ps.h, lv.members, kCellOverReach * (2.0 * lv.h_max + skin_));
+    lv.grid.build(ps.x, ps.y, ps.h, lv.members, kCellOverReach * (2.0 * lv.h_max + lv.s_max),
+                  &s_built_);
   }
 
   // One pass: each thread fills the rows of its static block into its own buffer; the blocks
@@ -111,12 +123,12 @@ void NeighbourList::build(const ParticleSet& ps, double skin) {
 
 bool NeighbourList::needsRebuild(const ParticleSet& ps) const {
   if (ps.size() != x_built_.size() || builds_ == 0) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
   const std::size_t n = ps.size();
   bool moved = false;
 #pragma omp parallel for schedule(static) reduction(|| : moved)
   for (std::size_t k = 0; k < n; ++k) {
     const double dx = ps.x[k] - x_built_[k], dy = ps.y[k] - y_built_[k];
+    const double limit2 = 0.25 * s_built_[k] * s_built_[k];
     moved = moved || (dx * dx + dy * dy > limit2) || !(dx * dx + dy * dy >= 0.0);
   }
   return moved;

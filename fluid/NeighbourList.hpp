@@ -11,17 +11,22 @@
 namespace slamsph::fluid {
 
 /// Full (both-direction) Verlet list in compressed-row form: for each fluid row i, every row j
-/// (fluid or ghost) with |x_i − x_j| < 2·max(h_i, h_j) + skin at build time.
+/// (fluid or ghost) with |x_i − x_j| < 2·max(h_i, h_j) + (s_i + s_j)/2 at build time, where s_k
+/// is the skin of row k (one value for all rows, or one per row: see FluidSolver's
+/// velocity-scaled skin).
 ///
 /// Rows are binned into levels of smoothing length (factor 2 apart), each with its own cell
-/// grid of cell size 2·h_max(level) + skin, so a graded layout (h_i = 1.03^i·h0) keeps the
-/// search linear. The list stays valid while no row has moved more than skin/2 since the build
-/// (the safe form of Oger et al. 2006 criterion (27)).
+/// grid of cell size 2·h_max(level) + s_max(level), so a graded layout (h_i = 1.03^i·h0) keeps
+/// the search linear. The list stays valid while no row k has moved more than s_k/2 since the
+/// build: two rows then approach by less than (s_i + s_j)/2 (the safe form of Oger et al. 2006
+/// criterion (27)).
 class NeighbourList {
  public:
-  /// Builds the list for rows [0, ps.fluidCount()) against all rows of ps.
+  /// Builds the list for rows [0, ps.fluidCount()) against all rows of ps, one skin for all.
   void build(const ParticleSet& ps, double skin);
-  /// True when some row has moved more than skin/2 since the build, or rows were added.
+  /// As above with a skin per row (`skins.size() == ps.size()`) [m].
+  void build(const ParticleSet& ps, const std::vector<double>& skins);
+  /// True when some row k has moved more than s_k/2 since the build, or rows were added.
   bool needsRebuild(const ParticleSet& ps) const;
 
   /// First entry of row i in neighbours().
@@ -32,8 +37,10 @@ class NeighbourList {
   std::size_t entries() const { return nbr_.size(); }
   /// Number of builds so far.
   long builds() const { return builds_; }
-  /// The skin of the last build [m].
+  /// The largest skin of the last build [m].
   double skin() const { return skin_; }
+  /// The skin of every row at the last build [m].
+  const std::vector<double>& builtSkins() const { return s_built_; }
   /// Positions x of every row at the last build [m].
   const std::vector<double>& builtX() const { return x_built_; }
   /// Positions y of every row at the last build [m].
@@ -42,6 +49,7 @@ class NeighbourList {
  private:
   struct Level {
     double h_max = 0.0;
+    double s_max = 0.0;
     std::vector<std::uint32_t> members;
     CellGrid grid;
   };
@@ -53,7 +61,7 @@ class NeighbourList {
   std::vector<Level> levels_;
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> nbr_;
-  std::vector<double> x_built_, y_built_;
+  std::vector<double> x_built_, y_built_, s_built_;
   std::vector<std::vector<std::uint32_t>> parts_;  // per-thread rows of the last build
   std::vector<std::size_t> parts_used_;            // entries used in each part
   std::vector<int> level_of_;                      // h level of each row (scratch)

@@ -296,6 +296,20 @@ bool WallSet::pushOutOfFixedWalls(double& x, double& y, double& vx, double& vy) 
   return moved;
 }
 
+bool WallSet::mayCross(double x, double y, double margin) const {
+  for (const Wall& w : walls_) {
+    if (w.hull < 0 && w.op.signedDistance(x, y) < margin) return true;
+  }
+  for (const Hull& hull : hulls_) {
+    const double gx = x - hull.motion.pose.x, gy = y - hull.motion.pose.y;
+    const double r = hull.radius + margin;
+    if (gx * gx + gy * gy > r * r) continue;  // bounding circle about G
+    const bodies::ClosestPoint cp = hull.polygon.closestPoint(hull.motion.pose.toBody({x, y}));
+    if (cp.signed_distance < margin) return true;
+  }
+  return false;
+}
+
 double WallSet::hullDepth(int k, double x, double y) const {
   if (!insideHull(k, x, y)) return 0.0;
   const Hull& hull = hulls_[static_cast<std::size_t>(k)];

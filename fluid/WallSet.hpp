@@ -79,6 +79,11 @@ class WallSet {
   /// to the fluid side and reflects its normal velocity when it points out of the fluid; returns
   /// whether it moved the particle.
   bool pushOutOfFixedWalls(double& x, double& y, double& vx, double& vy) const;
+  /// False only when (x, y) is farther than `margin` in front of every fixed wall line or arc
+  /// and outside every hull by more than `margin`: a point that moves (relative to the walls)
+  /// by less than `margin` can then not get behind a wall or into a hull. Cheap enough to run
+  /// on every particle at each list build.
+  bool mayCross(double x, double y, double margin) const;
   /// True when the image (gx, gy) through primitive `first` (and `second` at a concave corner,
   /// else −1) lies where that primitive (or that corner) is the nearest part of its hull, inside
   /// the hull. Always true for fixed walls.

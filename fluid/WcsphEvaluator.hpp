@@ -147,10 +147,14 @@ struct WcsphEvaluator {
     if constexpr (kViscosity || kDiffusion) {
       const double den = r2 + 0.01 * hb * hb;
       const double rho_sum = ri.rho + rj.rho;
-      const double r_den = r * den;
+      // r = 0 (a particle on its own image, or two pushed onto one point) must not make the
+      // other two reciprocals 0·∞: r is floored far below any spacing (every term of such a
+      // pair is zero anyway, x_ij being zero).
+      const double r_safe = std::max(r, 1e-12 * hb);
+      const double r_den = r_safe * den;
       const double inv_all = 1.0 / (r_den * rho_sum);
       inv_r = den * rho_sum * inv_all;
-      inv_den = r * rho_sum * inv_all;
+      inv_den = r_safe * rho_sum * inv_all;
       inv_rho_sum = r_den * inv_all;
     } else {
       inv_r = 1.0 / r;

@@ -92,3 +92,41 @@ TEST(NeighbourList, IsSymmetric) {
       EXPECT_TRUE(listed(nl, j).count(i));
   }
 }
+
+// Velocity-scaled skin (one skin per row): right after the build the list is exactly the pairs
+// with r < 2·max(h_i, h_j) + (s_i + s_j)/2, and it stays complete while every row k has moved
+// by less than s_k/2, the fast rows much farther than the base skin.
+TEST(NeighbourList, PerRowSkinsEqualBruteForceAndStayCompleteAfterMotion) {
+  ParticleSet ps = randomCloud(1500, 0.01, 3.0, 13);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0), angle(0.0, 2.0 * M_PI);
+  const double base = 0.002;
+  std::vector<double> skins(ps.size());
+  for (double& s : skins)  // one row in ten gets up to 4× the base skin, as jet tips do
+    s = u(rng) < 0.1 ? base * (1.0 + 3.0 * u(rng)) : base;
+  NeighbourList nl;
+  nl.build(ps, skins);
+  EXPECT_DOUBLE_EQ(nl.skin(), *std::max_element(skins.begin(), skins.end()));
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+    std::set<std::uint32_t> brute;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+      const double r = std::hypot(ps.x[i] - ps.x[j], ps.y[i] - ps.y[j]);
+      const double cut = 2.0 * std::max(ps.h[i], ps.h[j]) + 0.5 * (skins[i] + skins[j]);
+      if (j != i && r < cut) brute.insert(static_cast<std::uint32_t>(j));
+    }
+    ASSERT_EQ(listed(nl, i), brute) << "particle " << i;
+  }
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    const double a = angle(rng), d = 0.4999 * skins[k];  // each just under half its own skin
+    ps.x[k] += d * std::cos(a);
+    ps.y[k] += d * std::sin(a);
+  }
+  EXPECT_FALSE(nl.needsRebuild(ps));
+  expectMatchesBruteForce(ps, nl, 4.0 * base, 4.0 * base);
+  // A slow row moved beyond half its own (base) skin forces a rebuild, though it moved less
+  // than half the largest skin.
+  const std::size_t slow =
+      static_cast<std::size_t>(std::find(skins.begin(), skins.end(), base) - skins.begin());
+  ps.x[slow] += base;
+  EXPECT_TRUE(nl.needsRebuild(ps));
+}
