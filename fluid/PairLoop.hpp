@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
+
+#include <omp.h>
 
 #include "fluid/NeighbourList.hpp"
 
@@ -34,6 +37,31 @@ void forEachPair(const NeighbourList& nl, std::size_t n_fluid, const Evaluator& 
   }
 }
 
+/// The block of rows [begin, end) of the calling OpenMP thread when the rows [0, n) are split
+/// into contiguous blocks of about equal work, a row costing its list entries plus a fixed
+/// overhead (kRowCost entries: setup, padding to whole vectors, the final sums). The split
+/// only decides who computes a row, never how: results do not depend on it.
+inline std::pair<std::size_t, std::size_t> balancedRows(const std::uint32_t* off, std::size_t n) {
+  constexpr double kRowCost = 6.0;
+  const int threads = omp_get_num_threads(), me = omp_get_thread_num();
+  auto work = [&](std::size_t i) { return static_cast<double>(off[i]) + kRowCost * i; };
+  auto firstRowOf = [&](int t) -> std::size_t {
+    if (t <= 0) return 0;
+    if (t >= threads) return n;
+    const double target = work(n) * t / threads;
+    std::size_t lo = 0, hi = n;  // the first row i with work(i) >= target
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (work(mid) < target)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    return lo;
+  };
+  return {firstRowOf(me), firstRowOf(me + 1)};
+}
+
 /// Lanes of the vectorised pair loop: 8 doubles fill one AVX-512 register or two AVX2 ones.
 inline constexpr std::uint32_t kLanes = 8;
 
@@ -53,10 +81,11 @@ void forEachPairSimd(const NeighbourList& nl, std::size_t n_fluid, const Evaluat
 #pragma omp parallel
   {
     Batch batch;
-    // Static blocks of rows: each thread keeps its half of the particles (and most of their
-    // neighbours) in its own cache; rows cost about the same, so the load stays balanced.
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n_fluid; ++i) {
+    // One contiguous block of rows per thread, each thread keeping its part of the particles
+    // (and most of their neighbours) in its own cache. The blocks hold equal work, not equal
+    // rows: rows near the hull and the jets have more entries than those of the still basin.
+    const auto [i_begin, i_end] = balancedRows(off, n_fluid);
+    for (std::size_t i = i_begin; i < i_end; ++i) {
       const auto ri = ev.row(i);
       // One partial sum per lane, added up once per row in lane order.
       alignas(64) double a0[kLanes] = {}, a1[kLanes] = {}, a2[kLanes] = {};
