@@ -134,19 +134,21 @@ void FluidSolver::rowSkins() {
   }
   skins_.assign(n, prm_.skin);
   if (prm_.skin_velocity_max <= 1.0 || n == 0) return;
-  speeds_.resize(n);
+  speed_order_.resize(n);  // single precision: only the percentile is taken from it
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    speeds_[i] = std::sqrt(ps_.vx[i] * ps_.vx[i] + ps_.vy[i] * ps_.vy[i]);
-  std::vector<double>& sorted = speed_order_;
-  sorted = speeds_;
+  for (std::size_t i = 0; i < n; ++i) {
+    skins_[i] = std::sqrt(ps_.vx[i] * ps_.vx[i] + ps_.vy[i] * ps_.vy[i]);
+    speed_order_[i] = static_cast<float>(skins_[i]);
+  }
   const std::size_t k = n - 1 - n / 100;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
-  const double v_ref = sorted[k];
-  if (!(v_ref > 0.0)) return;
+  std::nth_element(speed_order_.begin(), speed_order_.begin() + static_cast<std::ptrdiff_t>(k),
+                   speed_order_.end());
+  const double v_ref = speed_order_[k];
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    skins_[i] = prm_.skin * std::clamp(speeds_[i] / v_ref, 1.0, prm_.skin_velocity_max);
+  for (std::size_t i = 0; i < n; ++i) {
+    skins_[i] = v_ref > 0.0 ? prm_.skin * std::clamp(skins_[i] / v_ref, 1.0, prm_.skin_velocity_max)
+                            : prm_.skin;
+  }
 }
 
 void FluidSolver::selectNearWalls() {

@@ -146,7 +146,7 @@ class FluidSolver {
   std::vector<std::uint32_t> near_walls_;       // rows that may cross a wall before the next build
   std::vector<char> near_flag_;                 // scratch of the selection above
   std::vector<double> skins_;                   // skin of every row at the last build [m]
-  std::vector<double> speeds_, speed_order_;    // scratch of rowSkins()
+  std::vector<float> speed_order_;              // scratch of rowSkins()
   std::vector<double> restart_skins_;           // fluid skins to rebuild with on a restart
   bool force_rebuild_ = true;
   long last_sort_build_ = -1000000;  // list build count at the last reordering

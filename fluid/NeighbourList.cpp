@@ -31,7 +31,12 @@ std::size_t NeighbourList::appendNeighbours(const ParticleSet& ps, std::uint32_t
     for (int cy = cy0; cy <= cy1; ++cy) {
       // The cells cx0..cx1 of one grid row are one contiguous range of the sorted members.
       const std::uint32_t b = lv.grid.cellBegin(cx0, cy), e = lv.grid.cellEnd(cx1, cy);
-      if (buf.size() < used + (e - b)) buf.resize(2 * (used + (e - b)));
+      if (buf.size() < used + (e - b)) {
+        // Grow by a quarter, not by resize()'s doubling: every element of a buffer is written,
+        // so its whole size is resident memory.
+        buf.reserve((used + (e - b)) * 5 / 4 + 4096);
+        buf.resize(buf.capacity());
+      }
       std::uint32_t* out = buf.data();
       for (std::uint32_t s = b; s < e; ++s) {
         const double dx = xi - xs[s], dy = yi - ys[s];
@@ -99,7 +104,9 @@ void NeighbourList::build(const ParticleSet& ps, const std::vector<double>& skin
       parts_used_.assign(parts_.size(), 0);                            // once warm
     }
     const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
-    std::vector<std::uint32_t>& mine = parts_[me];
+    // The first block is written straight into the list; only the others need a copy, so
+    // that the list is not held twice.
+    std::vector<std::uint32_t>& mine = me == 0 ? nbr_ : parts_[me];
     std::size_t used = 0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n_fluid; ++i) {
@@ -112,8 +119,8 @@ void NeighbourList::build(const ParticleSet& ps, const std::vector<double>& skin
   for (std::size_t i = 0; i < n_fluid; ++i)
     offsets_[i + 1] += offsets_[i];
   nbr_.resize(offsets_[n_fluid]);
-  std::size_t at = 0;
-  for (std::size_t t = 0; t < parts_.size(); ++t) {
+  std::size_t at = parts_used_[0];
+  for (std::size_t t = 1; t < parts_.size(); ++t) {
     std::copy_n(parts_[t].begin(), parts_used_[t], nbr_.begin() + static_cast<std::ptrdiff_t>(at));
     at += parts_used_[t];
   }

@@ -62,7 +62,7 @@ class NeighbourList {
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> nbr_;
   std::vector<double> x_built_, y_built_, s_built_;
-  std::vector<std::vector<std::uint32_t>> parts_;  // per-thread rows of the last build
+  std::vector<std::vector<std::uint32_t>> parts_;  // rows of the blocks after the first
   std::vector<std::size_t> parts_used_;            // entries used in each part
   std::vector<int> level_of_;                      // h level of each row (scratch)
   double skin_ = 0.0;
