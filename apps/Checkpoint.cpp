@@ -46,6 +46,11 @@ std::vector<double> flattenPoses(const std::vector<bodies::Pose2>& poses) {
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const Checkpoint& c) {
+  writeCheckpoint(
+      path, CheckpointView{c.case_toml, c.clock, fluid::FluidRestartView::of(c.fluid), c.bodies});
+}
+
+void writeCheckpoint(const std::string& path, const CheckpointView& c) {
   const std::string tmp = path + ".tmp";
   {
     h5::ScopedErrorSilence silence;
@@ -57,7 +62,7 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     visitClock(clock, [&](const char* name, double& v) {
       h5::writeDoubleAttribute(file.get(), name, v, what);
     });
-    const fluid::FluidRestart& f = c.fluid;
+    const fluid::FluidRestartView& f = c.fluid;
     h5::Handle fl = h5::checked(
         H5Gcreate2(file.get(), "fluid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, what);
     const std::string fw = what + ":/fluid";

@@ -43,8 +43,18 @@ struct Checkpoint {
   std::vector<coupling::BodyState> bodies;  ///< body states, in body order
 };
 
+/// What writeCheckpoint writes: a Checkpoint whose fluid part is viewed, not copied.
+struct CheckpointView {
+  std::string case_toml;                    ///< as in Checkpoint
+  RunClock clock;                           ///< as in Checkpoint
+  fluid::FluidRestartView fluid;            ///< the fluid rows, where they live
+  std::vector<coupling::BodyState> bodies;  ///< as in Checkpoint
+};
+
 /// Writes `c` to `path` through `path.tmp` and a rename, so that `path` is always either the
 /// previous complete checkpoint or the new one. Throws std::runtime_error naming the path.
+void writeCheckpoint(const std::string& path, const CheckpointView& c);
+/// As above, from a Checkpoint.
 void writeCheckpoint(const std::string& path, const Checkpoint& c);
 
 /// Reads a checkpoint written by writeCheckpoint. Throws std::runtime_error naming the path

@@ -108,7 +108,7 @@ double readDoubleAttribute(hid_t object, const char* name, const std::string& wh
   return value;
 }
 
-void writeDoubles(hid_t parent, const char* name, const std::vector<double>& data, std::size_t cols,
+void writeDoubles(hid_t parent, const char* name, std::span<const double> data, std::size_t cols,
                   const std::string& what) {
   cols = std::max<std::size_t>(cols, 1);
   const hsize_t dims[2] = {data.size() / cols, cols};
@@ -122,7 +122,7 @@ void writeDoubles(hid_t parent, const char* name, const std::vector<double>& dat
   }
 }
 
-void writeInt64s(hid_t parent, const char* name, const std::vector<std::int64_t>& data,
+void writeInt64s(hid_t parent, const char* name, std::span<const std::int64_t> data,
                  const std::string& what) {
   const hsize_t dims = data.size();
   Handle space = checked(H5Screate_simple(1, &dims, nullptr), H5Sclose, what);

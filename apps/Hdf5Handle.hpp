@@ -6,6 +6,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -76,10 +77,10 @@ double readDoubleAttribute(hid_t object, const char* name, const std::string& wh
 
 /// Writes the float64 dataset `name` under `parent` with dimensions rows × cols (cols = 1: one
 /// dimension); `data` holds rows·cols values in row-major order.
-void writeDoubles(hid_t parent, const char* name, const std::vector<double>& data, std::size_t cols,
+void writeDoubles(hid_t parent, const char* name, std::span<const double> data, std::size_t cols,
                   const std::string& what);
 /// Writes the one-dimensional int64 dataset `name` under `parent`.
-void writeInt64s(hid_t parent, const char* name, const std::vector<std::int64_t>& data,
+void writeInt64s(hid_t parent, const char* name, std::span<const std::int64_t> data,
                  const std::string& what);
 /// Reads dataset `name` under `parent` as float64, all its values in row-major order.
 std::vector<double> readDoubles(hid_t parent, const char* name, const std::string& what);

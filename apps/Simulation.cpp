@@ -233,7 +233,8 @@ RunOutcome Simulation::run(const RunOptions& opt) {
   double last_checkpoint_wall = wallNow();
   auto checkpoint = [&]() {
     clk.wall_s = wallNow();
-    writeCheckpoint(checkpoint_path, {case_toml, clk, fluid_.restartState(), bodyStates()});
+    writeCheckpoint(checkpoint_path,
+                    CheckpointView{case_toml, clk, fluid_.restartView(), bodyStates()});
     last_checkpoint_wall = clk.wall_s;
   };
   auto finish = [&](RunStatus status, const std::string& message) {

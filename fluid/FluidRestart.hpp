@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "bodies/RigidPose.hpp"
@@ -37,6 +38,37 @@ struct FluidRestart {
 
   /// Number of fluid rows.
   std::size_t size() const { return x.size(); }
+};
+
+/// The same fields as FluidRestart, viewed where they live (a checkpoint is written from the
+/// solver's own arrays: copying them first would add ~90 B per particle to the peak memory).
+struct FluidRestartView {
+  std::span<const double> x, y, vx, vy, rho, h, m;    ///< as in FluidRestart
+  std::span<const std::int64_t> id;                   ///< as in FluidRestart
+  std::span<const double> x_built, y_built, s_built;  ///< as in FluidRestart (may be empty)
+  std::vector<bodies::Pose2> hull_pose_built;         ///< as in FluidRestart
+  long builds_since_sort = 0;                         ///< as in FluidRestart
+  std::size_t removed = 0;                            ///< as in FluidRestart
+  double removed_mass = 0.0;                          ///< as in FluidRestart
+
+  /// A view of a FluidRestart (which must outlive it).
+  static FluidRestartView of(const FluidRestart& r) {
+    return {r.x,
+            r.y,
+            r.vx,
+            r.vy,
+            r.rho,
+            r.h,
+            r.m,
+            r.id,
+            r.x_built,
+            r.y_built,
+            r.s_built,
+            r.hull_pose_built,
+            r.builds_since_sort,
+            r.removed,
+            r.removed_mass};
+  }
 };
 
 }  // namespace slamsph::fluid

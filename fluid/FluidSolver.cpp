@@ -70,13 +70,14 @@ void FluidSolver::rebuild(bool allow_reorder) {
       ps_.permuteFluid(order);
     }
   }
-  rowSkins();
-  ghosts_.select(ps_, walls_, skins_, ghost_opt_);
-  skins_.resize(ps_.size());  // a ghost moves with its source: it takes the source's skin
+  std::vector<double> skins = nl_.releaseSkins();  // its storage, reused: one copy of the skins
+  rowSkins(skins);
+  ghosts_.select(ps_, walls_, skins, ghost_opt_);
+  skins.resize(ps_.size());  // a ghost moves with its source: it takes the source's skin
   for (std::size_t g = 0; g < ghosts_.ghosts().size(); ++g) {
-    skins_[ps_.fluidCount() + g] = skins_[ghosts_.ghosts()[g].source];
+    skins[ps_.fluidCount() + g] = skins[ghosts_.ghosts()[g].source];
   }
-  nl_.build(ps_, skins_);
+  nl_.build(ps_, std::move(skins));
   ghost_hull_.resize(ghosts_.ghosts().size());
   for (std::size_t g = 0; g < ghost_hull_.size(); ++g) {
     ghost_hull_[g] = walls_.hullOf(static_cast<std::size_t>(ghosts_.ghosts()[g].first));
@@ -122,32 +123,34 @@ bool FluidSolver::hullsMovedTooFar() const {
   return false;
 }
 
-void FluidSolver::rowSkins() {
+void FluidSolver::rowSkins(std::vector<double>& skins) {
   // Velocity-scaled skin: a row faster than the 99th percentile of the fluid speeds gets a skin
   // in proportion to its speed (up to skin_velocity_max times the base skin), so that the few
   // fastest particles (jet tips) no longer set how often the whole list is rebuilt; the list
   // stays exact (NeighbourList: each row is checked against its own skin).
   const std::size_t n = ps_.fluidCount();
   if (restart_skins_.size() == n) {
-    skins_ = restart_skins_;
+    skins = restart_skins_;
     return;
   }
-  skins_.assign(n, prm_.skin);
+  skins.assign(n, prm_.skin);
   if (prm_.skin_velocity_max <= 1.0 || n == 0) return;
-  speed_order_.resize(n);  // single precision: only the percentile is taken from it
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    skins_[i] = std::sqrt(ps_.vx[i] * ps_.vx[i] + ps_.vy[i] * ps_.vy[i]);
-    speed_order_[i] = static_cast<float>(skins_[i]);
-  }
-  const std::size_t k = n - 1 - n / 100;
+  for (std::size_t i = 0; i < n; ++i)
+    skins[i] = std::sqrt(ps_.vx[i] * ps_.vx[i] + ps_.vy[i] * ps_.vy[i]);
+  // The percentile of every 8th row (single precision): the reference speed needs no more, and
+  // the scratch stays small.
+  speed_order_.clear();
+  for (std::size_t i = 0; i < n; i += 8)
+    speed_order_.push_back(static_cast<float>(skins[i]));
+  const std::size_t m = speed_order_.size(), k = m - 1 - m / 100;
   std::nth_element(speed_order_.begin(), speed_order_.begin() + static_cast<std::ptrdiff_t>(k),
                    speed_order_.end());
   const double v_ref = speed_order_[k];
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    skins_[i] = v_ref > 0.0 ? prm_.skin * std::clamp(skins_[i] / v_ref, 1.0, prm_.skin_velocity_max)
-                            : prm_.skin;
+    skins[i] = v_ref > 0.0 ? prm_.skin * std::clamp(skins[i] / v_ref, 1.0, prm_.skin_velocity_max)
+                           : prm_.skin;
   }
 }
 
@@ -156,10 +159,11 @@ void FluidSolver::selectNearWalls() {
   // one stage's displacement (≪ s_i/2 under the CFL step), and a hull by less than skin/2 ≤ s_i/2
   // (hullsMovedTooFar): a row farther than 2·s_i + h_i from every wall cannot cross one.
   const std::size_t n = ps_.fluidCount();
+  const std::vector<double>& skins = nl_.builtSkins();
   near_flag_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    near_flag_[i] = walls_.mayCross(ps_.x[i], ps_.y[i], 2.0 * skins_[i] + ps_.h[i]) ? 1 : 0;
+    near_flag_[i] = walls_.mayCross(ps_.x[i], ps_.y[i], 2.0 * skins[i] + ps_.h[i]) ? 1 : 0;
   }
   near_walls_.clear();
   for (std::size_t i = 0; i < n; ++i) {
@@ -338,6 +342,23 @@ FluidRestart FluidSolver::restartState() const {
     r.x_built.assign(nl_.builtX().begin(), nl_.builtX().begin() + n);
     r.y_built.assign(nl_.builtY().begin(), nl_.builtY().begin() + n);
     r.s_built.assign(nl_.builtSkins().begin(), nl_.builtSkins().begin() + n);
+    r.hull_pose_built = hull_pose_built_;
+  }
+  r.builds_since_sort = nl_.builds() - last_sort_build_;
+  r.removed = counters_.removed;
+  r.removed_mass = counters_.removed_mass;
+  return r;
+}
+
+FluidRestartView FluidSolver::restartView() const {
+  const std::size_t n = ps_.fluidCount();
+  auto first = [n](const auto& v) { return std::span(v.data(), n); };
+  FluidRestartView r{first(ps_.x),   first(ps_.y), first(ps_.vx), first(ps_.vy),
+                     first(ps_.rho), first(ps_.h), first(ps_.m),  first(ps_.id)};
+  if (!force_rebuild_ && nl_.builds() > 0 && nl_.builtX().size() >= n) {
+    r.x_built = first(nl_.builtX());
+    r.y_built = first(nl_.builtY());
+    r.s_built = first(nl_.builtSkins());
     r.hull_pose_built = hull_pose_built_;
   }
   r.builds_since_sort = nl_.builds() - last_sort_build_;

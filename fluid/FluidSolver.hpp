@@ -113,6 +113,8 @@ class FluidSolver {
 
   /// The state a checkpoint holds, between steps (after rk3Step).
   FluidRestart restartState() const;
+  /// restartState() without the copies: views of the solver's arrays, valid until it steps.
+  FluidRestartView restartView() const;
   /// The state at the start of the last step (saveState()), for a failed run's last good state.
   FluidRestart savedRestartState() const;
   /// Replaces the fluid rows by `r` and rebuilds ghosts and neighbours exactly as they were
@@ -127,7 +129,7 @@ class FluidSolver {
   void removeEscaped();
   void pushOutOfWalls();
   void selectNearWalls();
-  void rowSkins();
+  void rowSkins(std::vector<double>& skins);
   bool hullsMovedTooFar() const;
 
   FluidParams prm_;
@@ -145,7 +147,6 @@ class FluidSolver {
   std::vector<int> ghost_hull_;                 // hull of each ghost row, −1 for tank walls
   std::vector<std::uint32_t> near_walls_;       // rows that may cross a wall before the next build
   std::vector<char> near_flag_;                 // scratch of the selection above
-  std::vector<double> skins_;                   // skin of every row at the last build [m]
   std::vector<float> speed_order_;              // scratch of rowSkins()
   std::vector<double> restart_skins_;           // fluid skins to rebuild with on a restart
   bool force_rebuild_ = true;

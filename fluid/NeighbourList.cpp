@@ -51,12 +51,11 @@ std::size_t NeighbourList::appendNeighbours(const ParticleSet& ps, std::uint32_t
 }
 
 void NeighbourList::build(const ParticleSet& ps, double skin) {
-  s_built_.assign(ps.size(), skin);
-  build(ps, s_built_);
+  build(ps, std::vector<double>(ps.size(), skin));
 }
 
-void NeighbourList::build(const ParticleSet& ps, const std::vector<double>& skins) {
-  if (&skins != &s_built_) s_built_ = skins;
+void NeighbourList::build(const ParticleSet& ps, std::vector<double> skins) {
+  s_built_ = std::move(skins);
   skin_ = 0.0;
   for (const double s : s_built_)
     skin_ = std::max(skin_, s);

@@ -3,6 +3,7 @@
 /// Verlet neighbour list over a cell grid, for particles of varying smoothing length.
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "fluid/CellGrid.hpp"
@@ -25,7 +26,10 @@ class NeighbourList {
   /// Builds the list for rows [0, ps.fluidCount()) against all rows of ps, one skin for all.
   void build(const ParticleSet& ps, double skin);
   /// As above with a skin per row (`skins.size() == ps.size()`) [m].
-  void build(const ParticleSet& ps, const std::vector<double>& skins);
+  void build(const ParticleSet& ps, std::vector<double> skins);
+  /// Hands the skins of the last build over (for their storage); the list must then be rebuilt
+  /// before it is used again.
+  std::vector<double> releaseSkins() { return std::move(s_built_); }
   /// True when some row k has moved more than s_k/2 since the build, or rows were added.
   bool needsRebuild(const ParticleSet& ps) const;
 
