@@ -328,25 +328,25 @@ std::vector<double> FluidSolver::shepardSums() {
 namespace slamsph::fluid {
 
 FluidRestart FluidSolver::restartState() const {
-  const std::size_t n = ps_.fluidCount();
+  // The owned copy of restartView(): one place decides what a restart holds.
+  const FluidRestartView v = restartView();
+  auto copy = [](auto span) { return std::vector(span.begin(), span.end()); };
   FluidRestart r;
-  r.x.assign(ps_.x.begin(), ps_.x.begin() + n);
-  r.y.assign(ps_.y.begin(), ps_.y.begin() + n);
-  r.vx.assign(ps_.vx.begin(), ps_.vx.begin() + n);
-  r.vy.assign(ps_.vy.begin(), ps_.vy.begin() + n);
-  r.rho.assign(ps_.rho.begin(), ps_.rho.begin() + n);
-  r.h.assign(ps_.h.begin(), ps_.h.begin() + n);
-  r.m.assign(ps_.m.begin(), ps_.m.begin() + n);
-  r.id.assign(ps_.id.begin(), ps_.id.begin() + n);
-  if (!force_rebuild_ && nl_.builds() > 0 && nl_.builtX().size() >= n) {
-    r.x_built.assign(nl_.builtX().begin(), nl_.builtX().begin() + n);
-    r.y_built.assign(nl_.builtY().begin(), nl_.builtY().begin() + n);
-    r.s_built.assign(nl_.builtSkins().begin(), nl_.builtSkins().begin() + n);
-    r.hull_pose_built = hull_pose_built_;
-  }
-  r.builds_since_sort = nl_.builds() - last_sort_build_;
-  r.removed = counters_.removed;
-  r.removed_mass = counters_.removed_mass;
+  r.x = copy(v.x);
+  r.y = copy(v.y);
+  r.vx = copy(v.vx);
+  r.vy = copy(v.vy);
+  r.rho = copy(v.rho);
+  r.h = copy(v.h);
+  r.m = copy(v.m);
+  r.id = copy(v.id);
+  r.x_built = copy(v.x_built);
+  r.y_built = copy(v.y_built);
+  r.s_built = copy(v.s_built);
+  r.hull_pose_built = v.hull_pose_built;
+  r.builds_since_sort = v.builds_since_sort;
+  r.removed = v.removed;
+  r.removed_mass = v.removed_mass;
   return r;
 }
 
