@@ -2,21 +2,20 @@
 
 namespace slamsph::fluid {
 
-bool GhostBuilder::keep(const ParticleSet& ps, const WallSet& walls, std::size_t i, int first,
-                        int second) {
-  if (walls.hullOf(static_cast<std::size_t>(first)) < 0) return true;
-  double gx = ps.x[i], gy = ps.y[i], gvx = 0.0, gvy = 0.0;
-  walls.mirror(static_cast<std::size_t>(first)).apply(gx, gy, gvx, gvy);
-  if (second >= 0) walls.mirror(static_cast<std::size_t>(second)).apply(gx, gy, gvx, gvy);
-  if (walls.imageBelongs(first, second, gx, gy)) return true;
-  ++dropped_;
-  return false;
+double GhostBuilder::weight(const ParticleSet& ps, const WallSet& walls, const GhostRef& r,
+                            double gx, double gy, double band) {
+  const std::size_t s = r.source;
+  if (walls.facingDistance(static_cast<std::size_t>(r.first), ps.x[s], ps.y[s]) <= 0.0) return 0.0;
+  if (r.second >= 0 &&
+      walls.facingDistance(static_cast<std::size_t>(r.second), ps.x[s], ps.y[s]) <= 0.0) {
+    return 0.0;
+  }
+  return walls.imageWeight(r.first, r.second, gx, gy, band);
 }
 
 void GhostBuilder::select(ParticleSet& ps, const WallSet& walls, const std::vector<double>& skins,
                           const GhostOptions& opt) {
   refs_.clear();
-  dropped_ = 0;
   const std::size_t n_fluid = ps.fluidCount();
   const std::size_t n_walls = walls.size();
   std::vector<char> near(n_walls);
@@ -25,16 +24,18 @@ void GhostBuilder::select(ParticleSet& ps, const WallSet& walls, const std::vect
     for (std::size_t k = 0; k < n_walls; ++k) {
       near[k] = false;
       if (!walls.mayReach(k, ps.x[i], ps.y[i], reach)) continue;
-      const double d = walls.facingDistance(k, ps.x[i], ps.y[i]);
-      near[k] = d > 0.0 && d < reach;  // a particle on the wall line has no image
-      if (!near[k]) continue;
-      if (keep(ps, walls, i, static_cast<int>(k), -1)) {
-        refs_.push_back({static_cast<std::uint32_t>(i), static_cast<std::int32_t>(k), -1});
+      if (walls.hullOf(k) >= 0) {
+        // Every face within reach, facing or not: the refresh decides at each stage.
+        near[k] = walls.segmentDistance(k, ps.x[i], ps.y[i]) < reach;
+      } else {
+        const double d = walls.facingDistance(k, ps.x[i], ps.y[i]);
+        near[k] = d > 0.0 && d < reach;  // a particle on the wall line has no image
       }
+      if (near[k])
+        refs_.push_back({static_cast<std::uint32_t>(i), static_cast<std::int32_t>(k), -1});
     }
     for (const auto& [a, b] : walls.concaveCorners()) {
-      if (near[static_cast<std::size_t>(a)] && near[static_cast<std::size_t>(b)] &&
-          keep(ps, walls, i, a, b)) {
+      if (near[static_cast<std::size_t>(a)] && near[static_cast<std::size_t>(b)]) {
         refs_.push_back({static_cast<std::uint32_t>(i), a, b});
       }
     }
@@ -60,6 +61,10 @@ void GhostBuilder::refresh(ParticleSet& ps, const WallSet& walls, const GhostOpt
       area *= second.jacobian(x, y);
       second.apply(x, y, vx, vy);
     }
+    // A hull image counts only as far as it belongs at this stage's positions and pose.
+    const double share = walls.hullOf(static_cast<std::size_t>(r.first)) < 0
+                             ? 1.0
+                             : weight(ps, walls, r, x, y, opt.fade_band_h * ps.h[s]);
     ps.x[row] = x;
     ps.y[row] = y;
     ps.vx[row] = vx;
@@ -75,9 +80,16 @@ void GhostBuilder::refresh(ParticleSet& ps, const WallSet& walls, const GhostOpt
       ps.c[row] = ps.c[s];
     }
     ps.h[row] = ps.h[s];
-    ps.m[row] = ps.m[s] * area;
+    ps.m[row] = ps.m[s] * area * share;
     ps.id[row] = -1 - ps.id[s];
   }
+}
+
+std::size_t GhostBuilder::activeCount(const ParticleSet& ps) const {
+  std::size_t n = 0;
+  for (std::size_t g = 0; g < refs_.size(); ++g)
+    n += ps.m[ps.fluidCount() + g] > 0.0;
+  return n;
 }
 
 }  // namespace slamsph::fluid

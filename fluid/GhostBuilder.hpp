@@ -30,33 +30,43 @@ struct GhostOptions {
   GhostPressure pressure = GhostPressure::Copy;  ///< pressure rule
   double gravity = 0.0;                          ///< |g| along −y [m/s^2]
   const TaitEos* eos = nullptr;                  ///< for ρ_g, c_g from P_g (Hydrostatic)
+  /// Width of the strip over which the images of two faces of a hull cross-fade at their
+  /// bisector (WallSet::imageWeight), in units of the source's h: about half a spacing, so
+  /// that a particle crossing it at the speed of the flow fades over several steps.
+  double fade_band_h = 0.5;
 };
 
 /// Creates the ghost rows of a ParticleSet and refreshes them from their sources.
 ///
-/// At each neighbour-list build, every fluid particle within `reach` = 2h_i + s_i (s_i its skin) of
-/// a wall it faces gets one ghost per such wall, plus the doubly mirrored image at a concave corner
-/// it is near to both walls of; on a hull, an image is kept only where its face is the nearest part
-/// of the hull (WallSet::imageBelongs). The ghost count and sources are then fixed until the next
-/// build; each Runge-Kutta stage only refreshes positions, velocities and the copied P, ρ, c, h, m.
+/// At each neighbour-list build, every fluid particle within `reach` = 2h_i + s_i (s_i its skin)
+/// of a fixed wall it faces gets one ghost per such wall, plus the doubly mirrored image at a
+/// concave corner it is near to both walls of. On a hull the selection is a superset: every face
+/// within reach, facing or not, and every concave corner of two such faces. The ghost rows and
+/// their sources are then fixed until the next build (the neighbour list holds them); each
+/// Runge-Kutta stage refreshes positions, velocities and the copied P, ρ, c, h, m, and gives a
+/// hull image its mass in the share it belongs at that stage (the source faces the face, and
+/// WallSet::imageWeight: the face is the nearest part of the hull, cross-faded at the bisector
+/// of two faces). An image that does not belong has mass 0, so it adds nothing to any sum: the set
+/// of images that count follows the particles and the body between builds, and never depends on
+/// when the list was built.
 class GhostBuilder {
  public:
   /// Chooses the ghosts for the current fluid positions and resizes the ghost rows.
   /// `skins` holds the skin of every fluid row [m].
   void select(ParticleSet& ps, const WallSet& walls, const std::vector<double>& skins,
               const GhostOptions& opt);
-  /// Refreshes every ghost row from its source (after the fluid state changed).
+  /// Refreshes every ghost row from its source (after the fluid state or a hull pose changed).
   void refresh(ParticleSet& ps, const WallSet& walls, const GhostOptions& opt) const;
-  /// The ghosts and their sources.
+  /// The ghosts and their sources (row n_fluid + g is ghosts()[g]).
   const std::vector<GhostRef>& ghosts() const { return refs_; }
-  /// Hull images not created at the last selection: they would fall where another face (or
-  /// the fluid) is nearest, so that images never overlap and never land in the fluid.
-  std::size_t dropped() const { return dropped_; }
+  /// Ghost rows that count (mass > 0) at the last refresh.
+  std::size_t activeCount(const ParticleSet& ps) const;
 
  private:
-  bool keep(const ParticleSet& ps, const WallSet& walls, std::size_t i, int first, int second);
+  /// Share of hull image (gx, gy) of ghost r that counts at the current positions and pose.
+  static double weight(const ParticleSet& ps, const WallSet& walls, const GhostRef& r, double gx,
+                       double gy, double band);
   std::vector<GhostRef> refs_;
-  std::size_t dropped_ = 0;
 };
 
 }  // namespace slamsph::fluid

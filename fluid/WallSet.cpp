@@ -80,44 +80,58 @@ int WallSet::addHull(const std::vector<Vec2>& v, const HullMotion& motion) {
   return k;
 }
 
-bool WallSet::imageBelongs(int first, int second, double gx, double gy) const {
+double WallSet::imageWeight(int first, int second, double gx, double gy, double band) const {
   const Wall& w = walls_[static_cast<std::size_t>(first)];
-  if (w.hull < 0) return true;
+  if (w.hull < 0) return 1.0;
   const Hull& hull = hulls_[static_cast<std::size_t>(w.hull)];
   const Vec2 g = hull.motion.pose.toBody({gx, gy});
-  if (!insideHull(w.hull, gx, gy)) return false;  // an image in the fluid
+  if (!insideHull(w.hull, gx, gy)) return 0.0;  // an image in the fluid
   const auto& v = hull.polygon.vertices();
   const std::size_t n = v.size();
-  // Distances to every edge; ties (images on a bisector) go to the lower edge index, with a
-  // tolerance far above round-off, so that exactly one of two coincident images is kept.
-  const double eps = 1e-9 * hull.radius;
-  double d_min = std::numeric_limits<double>::infinity();
-  std::size_t c_min = 0;
-  std::vector<double> t_of(n);
+  const std::size_t own = static_cast<std::size_t>(w.ccw_edge);
+  // Distance to the own edge, and to the other edges: those whose nearest point is inside the
+  // edge (another face's region) and those whose nearest point is an end (a vertex region).
+  const double inf = std::numeric_limits<double>::infinity();
+  double d_own = inf, t_own = 0.0, d_face = inf, d_vertex = inf;
   for (std::size_t c = 0; c < n; ++c) {
     const Vec2 a = v[c], e = v[(c + 1) % n] - v[c];
     const double t = std::clamp(dot(g - a, e) / dot(e, e), 0.0, 1.0);
-    t_of[c] = t;
     const double d = norm(g - (a + t * e));
-    if (d < d_min - eps) {
-      d_min = d;
-      c_min = c;
+    if (c == own) {
+      d_own = d;
+      t_own = t;
+    } else if (t > 0.0 && t < 1.0) {
+      d_face = std::min(d_face, d);
+    } else {
+      d_vertex = std::min(d_vertex, d);
     }
   }
+  const double d_min = std::min({d_own, d_face, d_vertex});
   if (second >= 0) {
     // The double image of a concave corner fills the region nearest to the corner vertex.
+    const double eps = 1e-9 * hull.radius;
     for (std::size_t c = 0; c < corners_.size(); ++c) {
       if (corners_[c].first == first && corners_[c].second == second) {
         const Vec2 corner = v[static_cast<std::size_t>(corner_vertex_[c])];
-        return norm(g - corner) <= d_min + eps;
+        return norm(g - corner) <= d_min + eps ? 1.0 : 0.0;
       }
     }
-    return false;
+    return 0.0;
   }
-  // A face image fills the region whose nearest point lies inside that face.
-  const std::size_t own = static_cast<std::size_t>(w.ccw_edge);
-  const double t = t_of[own];
-  return c_min == own && t > 0.0 && t < 1.0;
+  // A face image fills the region whose nearest point lies inside that face; it ends sharply
+  // where a vertex region begins, and fades linearly over ±band/2 across the bisector with
+  // another face, where that face's images fade in: the two weights sum to 1.
+  if (t_own <= 0.0 || t_own >= 1.0 || d_vertex <= d_own) return 0.0;
+  if (band <= 0.0) return d_own < d_face ? 1.0 : 0.0;
+  return std::clamp(0.5 + (d_face - d_own) / band, 0.0, 1.0);
+}
+
+double WallSet::segmentDistance(std::size_t k, double x, double y) const {
+  const Wall& w = walls_[k];
+  const double dx = w.bx - w.ax, dy = w.by - w.ay;
+  const double t = std::clamp(((x - w.ax) * dx + (y - w.ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  const double ex = x - (w.ax + t * dx), ey = y - (w.ay + t * dy);
+  return std::sqrt(ex * ex + ey * ey);
 }
 
 void WallSet::placeHullPrimitive(Wall& w, const HullMotion& m) const {

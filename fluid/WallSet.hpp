@@ -25,7 +25,7 @@ struct HullMotion {
 /// inside; hulls are closed polygons with the fluid outside, one segment per edge. Adjacent
 /// segments that turn left (seen from the fluid) form concave corners, where the doubly
 /// mirrored image is added. Inside a hull, an image is kept only where its own primitive is
-/// the nearest part of the hull (imageBelongs), so that near a convex corner (keel, knuckle)
+/// the nearest part of the hull (imageWeight), so that near a convex corner (keel, knuckle)
 /// the images of the two faces neither overlap nor leave a gap.
 class WallSet {
  public:
@@ -56,6 +56,9 @@ class WallSet {
   /// Distance from (x, y) to primitive k when the point lies on its fluid side and its
   /// projection falls on the primitive; a negative value otherwise.
   double facingDistance(std::size_t k, double x, double y) const;
+  /// Distance from (x, y) to the straight primitive k (a hull face or a tank segment), its
+  /// ends included, on either side [m].
+  double segmentDistance(std::size_t k, double x, double y) const;
   /// True when (x, y) may be within `reach` of primitive k (cheap bounding-circle test).
   bool mayReach(std::size_t k, double x, double y, double reach) const;
   /// Pairs of primitives meeting at a concave corner.
@@ -84,10 +87,14 @@ class WallSet {
   /// by less than `margin` can then not get behind a wall or into a hull. Cheap enough to run
   /// on every particle at each list build.
   bool mayCross(double x, double y, double margin) const;
-  /// True when the image (gx, gy) through primitive `first` (and `second` at a concave corner,
-  /// else −1) lies where that primitive (or that corner) is the nearest part of its hull, inside
-  /// the hull. Always true for fixed walls.
-  bool imageBelongs(int first, int second, double gx, double gy) const;
+  /// Share of the image (gx, gy) through primitive `first` (and `second` at a concave corner,
+  /// else −1) that counts, in [0, 1]: 1 where that primitive (or that corner) is the nearest
+  /// part of its hull, inside the hull, 0 elsewhere; on the bisector with another face of the
+  /// hull (near a convex corner: keel, knuckle) it fades linearly from 1 to 0 as the distance
+  /// to its own face less that to the other goes from −band/2 to +band/2 [m],
+  /// where that face's images fade in, so the two sum to 1 and an image crossing the bisector
+  /// does not switch on or off at once. Always 1 for fixed walls.
+  double imageWeight(int first, int second, double gx, double gy, double band) const;
 
  private:
   struct Wall {

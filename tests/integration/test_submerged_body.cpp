@@ -1,5 +1,5 @@
 /// A fixed, fully submerged body in still water (issue 3, item 2): F_y = ρ·g·A within 3% from
-/// the pressure-integration estimate (41); the ghost-exchange estimate within 5% (see below).
+/// the pressure-integration estimate (41) and from the ghost-exchange estimate.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,22 +56,36 @@ TEST(SubmergedBody, BuoyancyFromBothEstimates) {
   auto cfg = app::parseCase(text, dir + "/case.toml", {});
   app::Simulation sim(cfg);
   auto& sys = sim.system();
-  double t = 0.0;
-  while (t < 0.5) {
+  // The instantaneous loads fluctuate by about 2.5 % of ρ·g·A (standard deviation: the
+  // particles' acoustic jitter), so the check is on their time average over 0.3-0.6 s, seven
+  // acoustic crossings of the tank after the start (c0 = 25 m/s, 1 m).
+  const double t_avg = 0.3, t_end = 0.6;
+  double t = 0.0, span = 0.0;
+  fluid::HullWrench load{}, ghost{};
+  while (t < t_end) {
     sys.beginStep();
-    const double dt = std::min(sys.fluid().stableTimeStep(), 0.5 - t);
+    const double dt = std::min(sys.fluid().stableTimeStep(), t_end - t);
     fluid::rk3Step(sys, t, dt);
     t += dt;
+    if (t > t_avg) {
+      const auto p = sys.pressureLoad(0);
+      const auto g = sys.fluid().ghostExchangeWrench(0);
+      load.fx += p.fx * dt;
+      load.fy += p.fy * dt;
+      ghost.fx += g.fx * dt;
+      ghost.fy += g.fy * dt;
+      span += dt;
+    }
+  }
+  for (fluid::HullWrench* w : {&load, &ghost}) {
+    w->fx /= span;
+    w->fy /= span;
   }
   const double area = 0.2 * 0.2, expected = 1000.0 * 9.81 * area;
-  const auto load = sys.pressureLoad(0);
-  const auto ghost = sys.fluid().ghostExchangeWrench(0);
-  std::printf("buoyancy %.1f N/m: pressure %.1f, ghost %.1f\n", expected, load.fy, ghost.fy);
-  EXPECT_NEAR(load.fy, expected, 0.03 * expected);  // the issue's bound
-  // The ghost-exchange estimate comes out 3.4% low at dx = 8 mm and at 10 mm alike (a
-  // resolution-independent deficit, not noise); the issue's 3% is not met by it. 5% holds it
-  // from getting worse while the cause (convex corners, we suspect) is open.
-  EXPECT_NEAR(ghost.fy, expected, 0.05 * expected);
-  EXPECT_NEAR(load.fx, 0.0, 0.03 * expected);  // symmetric: no side force
+  std::printf("buoyancy %.1f N/m, mean over %.1f-%.1f s: pressure %.1f, ghost %.1f\n", expected,
+              t_avg, t_end, load.fy, ghost.fy);
+  EXPECT_NEAR(load.fy, expected, 0.03 * expected);   // the issue's bound
+  EXPECT_NEAR(ghost.fy, expected, 0.03 * expected);  // the issue's bound
+  EXPECT_NEAR(load.fx, 0.0, 0.03 * expected);        // symmetric: no side force
   EXPECT_NEAR(ghost.fx, 0.0, 0.03 * expected);
 }

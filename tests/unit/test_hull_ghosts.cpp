@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <map>
+#include <tuple>
 
 #include "bodies/HullShapes.hpp"
 #include "fluid/FluidSolver.hpp"
+#include "fluid/GhostBuilder.hpp"
 #include "fluid/LatticeLayout.hpp"
 
 using namespace slamsph;
@@ -66,16 +68,19 @@ TEST(HullGhosts, ConvexCornersOfTheZhaoWedge) {
   // particles arbitrarily close to them, so kernel completeness is checked on the box above.
   auto solver = immersed(wedge.vertices(), {{0.00123, 0.00071, 0.3}, 0, 0, 0}, h, 0.45);
   solver.shepardSums();
-  // Each fluid particle has at most one ghost of a convex hull: nothing counted twice.
-  std::map<std::uint32_t, int> per_source;
-  for (const auto& g : solver.ghosts().ghosts())
-    ++per_source[g.source];
-  for (const auto& [src, n] : per_source)
-    EXPECT_EQ(n, 1) << "source " << src;
+  // Each fluid particle has at most one ghost of a convex hull that counts (mass > 0):
+  // nothing counted twice. Candidates that do not belong carry no mass.
   const auto& p = solver.particles();
-  // Every ghost lies inside the hull, none in the fluid.
+  std::map<std::uint32_t, int> per_source;
+  const auto& refs = solver.ghosts().ghosts();
+  for (std::size_t g = 0; g < refs.size(); ++g)
+    per_source[refs[g].source] += p.m[p.fluidCount() + g] > 0.0;
+  for (const auto& [src, n] : per_source)
+    EXPECT_LE(n, 1) << "source " << src;
+  EXPECT_GT(solver.ghosts().activeCount(p), 100u);
+  // Every ghost that counts lies inside the hull, none in the fluid.
   for (std::size_t g = p.fluidCount(); g < p.size(); ++g) {
-    EXPECT_TRUE(solver.walls().insideHull(0, p.x[g], p.y[g]));
+    if (p.m[g] > 0.0) EXPECT_TRUE(solver.walls().insideHull(0, p.x[g], p.y[g]));
   }
 }
 
@@ -86,13 +91,16 @@ TEST(HullGhosts, ConcaveCornerGetsTheDoubleImage) {
                                       {0.0, 0.0},   {0.0, 0.2},  {-0.2, 0.2}};
   auto solver = immersed(ell, {}, h, 0.4);
   solver.shepardSums();
-  int doubles = 0;
-  for (const auto& g : solver.ghosts().ghosts())
-    doubles += g.second >= 0;
-  EXPECT_GT(doubles, 0);
   const auto& p = solver.particles();
+  int doubles = 0;
+  const auto& refs = solver.ghosts().ghosts();
+  for (std::size_t g = 0; g < refs.size(); ++g)
+    doubles += refs[g].second >= 0 && p.m[p.fluidCount() + g] > 0.0;
+  EXPECT_GT(doubles, 0);
   for (std::size_t g = p.fluidCount(); g < p.size(); ++g) {
-    EXPECT_TRUE(solver.walls().insideHull(0, p.x[g], p.y[g])) << p.x[g] << ", " << p.y[g];
+    if (p.m[g] > 0.0) {
+      EXPECT_TRUE(solver.walls().insideHull(0, p.x[g], p.y[g])) << p.x[g] << ", " << p.y[g];
+    }
   }
 }
 
@@ -116,4 +124,57 @@ TEST(HullGhosts, GhostVelocityFollowsTheRigidWallMotion) {
   (void)vmx;
   EXPECT_NEAR(p.vx[g], 0.5, 1e-14);                  // tangential copied
   EXPECT_NEAR(p.vy[g], 2.0 * vmy - (-0.25), 1e-14);  // normal: 2V_M·n − v·n (signs folded)
+}
+
+namespace {
+// The hull images that count and lie within kernel reach (|source − image| < 4h) of their
+// source: (source, first, second) → image position and mass.
+std::map<std::tuple<std::uint32_t, int, int>, std::tuple<double, double, double>> countingImages(
+    const fluid::ParticleSet& p, const fluid::GhostBuilder& gb) {
+  std::map<std::tuple<std::uint32_t, int, int>, std::tuple<double, double, double>> out;
+  const auto& refs = gb.ghosts();
+  for (std::size_t g = 0; g < refs.size(); ++g) {
+    const std::size_t row = p.fluidCount() + g, s = refs[g].source;
+    if (p.m[row] <= 0.0 || std::hypot(p.x[row] - p.x[s], p.y[row] - p.y[s]) >= 4.0 * p.h[s])
+      continue;
+    out[{refs[g].source, refs[g].first, refs[g].second}] = {p.x[row], p.y[row], p.m[row]};
+  }
+  return out;
+}
+}  // namespace
+
+TEST(HullGhosts, ImagesThatCountFollowTheBodyBetweenListBuilds) {
+  // Ghosts chosen at a list build, then the hull moves (by less than the skin relative to the
+  // fluid) and only the stage refresh runs: the images that count must be exactly those a
+  // fresh selection at the new pose gives (brute force), whatever the time since the build.
+  const double h = 0.004, skin = 0.5 * h;
+  const auto wedge = bodies::makeWedge(bodies::zhaoWedgeParams());
+  const HullMotion before{{0.00123, 0.00071, 0.3}, 0, 0, 0};
+  auto solver = immersed(wedge.vertices(), before, h, 0.45);
+  fluid::ParticleSet stale = solver.particles();
+  fluid::WallSet walls = solver.walls();
+  const std::vector<double> skins(stale.fluidCount(), skin);
+  fluid::GhostBuilder kept;
+  kept.select(stale, walls, skins, {});
+  const auto at_build = countingImages(stale, kept);
+  // Translation 0.2 s per axis and a rotation moving the hull's farthest point by 0.2 s.
+  const double dtheta = 0.2 * skin / walls.hullRadius(0);
+  const HullMotion after{{0.00123 + 0.2 * skin, 0.00071 - 0.2 * skin, 0.3 + dtheta}, 0, 0, 0};
+  walls.setHullMotion(0, after);
+  kept.refresh(stale, walls, {});
+  fluid::ParticleSet fresh = solver.particles();
+  fluid::GhostBuilder chosen;
+  chosen.select(fresh, walls, skins, {});
+  const auto followed = countingImages(stale, kept);
+  const auto expected = countingImages(fresh, chosen);
+  EXPECT_GT(expected.size(), 100u);
+  EXPECT_EQ(followed, expected);  // same images, bit-identical positions and masses
+  // The motion does change which images count (near the keel and the knuckles), so the test
+  // would catch a ghost set frozen at the build.
+  std::size_t changed = 0;
+  for (const auto& [key, pos] : expected)
+    changed += at_build.count(key) == 0;
+  for (const auto& [key, pos] : at_build)
+    changed += expected.count(key) == 0;
+  EXPECT_GT(changed, 0u);
 }
