@@ -104,6 +104,13 @@ struct NeighbourConfig {
   int sort_every = 10;  ///< reorder particles by cell every N list rebuilds
 };
 
+/// `[loads]`: the hull force and moment by pressure integration, Oger et al. 2006 (41)-(42).
+struct LoadsConfig {
+  /// Sampling distance of the integration, d = k·h0 [-]: fluid particles within d of the hull
+  /// are projected on it (the paper's sensor method, §3, applied to the whole hull).
+  double sampling_k = 5.0;
+};
+
 /// `[output]`: what is written, and how often.
 struct OutputConfig {
   double fields_every_s = 0.05;    ///< snapshot interval of fields.h5 [s] (0: first and last only)
@@ -206,6 +213,7 @@ struct CaseConfig {
   DomainConfig domain;                ///< `[domain]`
   TimeConfig time;                    ///< `[time]`
   NeighbourConfig neighbours;         ///< `[neighbours]`
+  LoadsConfig loads;                  ///< `[loads]`
   OutputConfig output;                ///< `[output]`
   RunConfig run;                      ///< `[run]`
   std::vector<BodyConfig> bodies;     ///< `[[body]]`

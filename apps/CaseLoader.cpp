@@ -170,6 +170,16 @@ NeighbourConfig readNeighbours(TableReader reader) {
   return neighbours;
 }
 
+LoadsConfig readLoads(TableReader reader) {
+  LoadsConfig loads;
+  if (reader.read("sampling_k", loads.sampling_k)) {
+    reader.expect(loads.sampling_k > 0.0 && loads.sampling_k <= 50.0, "sampling_k",
+                  "a number in (0, 50]");
+  }
+  reader.finish();
+  return loads;
+}
+
 OutputConfig readOutput(TableReader reader) {
   OutputConfig output;
   readNonNegative(reader, "fields_every_s", output.fields_every_s);
@@ -404,6 +414,7 @@ CaseConfig readCase(const toml::table& table, const CaseSources& sources) {
   config.domain = readDomain(root.table("domain"));
   config.time = readTime(root.table("time"));
   config.neighbours = readNeighbours(root.table("neighbours"));
+  config.loads = readLoads(root.table("loads"));
   config.output = readOutput(root.table("output"));
   config.run = readRun(root.table("run"));
   std::vector<TableReader> bodies = root.tableArray("body");

@@ -101,6 +101,8 @@ void writeTimeNeighboursOutputRun(std::ostream& out, const CaseConfig& config) {
   writeNumber(out, "skin_over_h0", config.neighbours.skin_over_h0);
   writeNumber(out, "skin_velocity_max", config.neighbours.skin_velocity_max);
   writeInteger(out, "sort_every", config.neighbours.sort_every);
+  out << "\n[loads]\n";
+  writeNumber(out, "sampling_k", config.loads.sampling_k);
   out << "\n[output]\n";
   writeNumber(out, "fields_every_s", config.output.fields_every_s);
   writeNumber(out, "progress_every_s", config.output.progress_every_s);

@@ -108,7 +108,7 @@ fluid::FluidSolver buildFluid(const CaseConfig& cfg) {
 coupling::CouplingParams couplingParams(const CaseConfig& cfg) {
   coupling::CouplingParams prm;
   const double dx = cfg.fluid.h0_m / cfg.fluid.h_over_dx;
-  prm.force.sampling_distance_m = 5.0 * cfg.fluid.h0_m;  // the paper's default d = 5h
+  prm.force.sampling_distance_m = cfg.loads.sampling_k * cfg.fluid.h0_m;  // (41)-(42), d = k·h0
   prm.force.max_gap_m = 2.0 * dx;
   prm.force.gravity_mps2 = cfg.physics.gravity ? cfg.physics.gravity_ms2 : 0.0;
   return prm;

@@ -30,7 +30,9 @@ a value). Wagner pressures use the measured V(t) (zhao), the constant V (similar
 own -vy (none). metrics.json / stdout: over --window (s since contact) the mean relative error
 mean((F - R) / R), the mean absolute relative error and the error of the mean (mean F / mean R - 1)
 of Fy and Fy_ghost against each reference R; the mean force coefficient (constant V); for drops the
-velocity errors; the profile peaks. Exit status 2 on missing or malformed input.
+velocity errors; each z_m sensor on a wedge face against the generalised Wagner pressure where it
+is wetted (error of the mean, mean |P - P_W| / mean P_W); the profile peaks. Exit status 2 on
+missing or malformed input.
 """
 
 import argparse
@@ -364,6 +366,37 @@ def plot_sensors(ctx, plt, written):
     save(fig, ctx["dir"] / "sensors.png", written)
 
 
+def sensor_metrics(ctx):
+    """Each z_m sensor on a wedge face against the generalised Wagner pressure at its point, over
+    the window, where Wagner has wetted it: the error of the time mean, and the mean |P - P_W|
+    relative to the mean of P_W (pointwise, robust where P_W is small)."""
+    path = ctx["out_dir"] / "sensors.csv"
+    if ctx["history"] is None or not path.is_file():
+        return {}
+    header, d = read_table(path)
+    if len(header) < 2 or d.shape[0] == 0:
+        return {}
+    t = d[:, 0] - ctx["t0"]
+    win = ctx["window"]
+    sensors = {s.get("name"): s for s in ctx["case"].get("sensor", [])}
+    out = {}
+    for i, name in enumerate(header[1:], start=1):
+        x = wedge_sensor_abscissa(sensors.get(name, {}), ctx)
+        if x is None:
+            continue
+        m = (t >= win[0]) & (t <= win[1])
+        pw = np.array([wagner.wedge_pressure([x], ti, ctx["history"], ctx["beta"], ctx["rho"])[0]
+                       for ti in t[m]])
+        wet = pw > 0.0
+        if not np.any(wet):
+            continue
+        p, pw = d[m, i][wet], pw[wet]
+        out[name] = {"n_samples": int(wet.sum()),
+                     "rel_error_of_mean": float(np.mean(p) / np.mean(pw) - 1.0),
+                     "mean_abs_dev_over_mean": float(np.mean(np.abs(p - pw)) / np.mean(pw))}
+    return out
+
+
 def plot_profile(ctx, path, plt, written):
     """profile_<t>.png: P on both bottom faces vs height above the keel, with Wagner; its peak."""
     header, d = read_table(path)
@@ -545,6 +578,9 @@ def run(args):
         for path in paths:
             profiles.append(plot_profile(ctx, path, plt, written))
     rows, extra = collect_metrics(ctx)
+    sensor_rows = sensor_metrics(ctx)
+    if sensor_rows:
+        extra["sensors"] = sensor_rows
     win = ctx["window"]
     in_window = ctx["t"][(ctx["t"] >= win[0]) & (ctx["t"] <= win[1])]
     extra["window_covered_s"] = ([float(in_window.min()), float(in_window.max())]
@@ -576,6 +612,10 @@ def print_report(ctx, metrics, in_window):
     for key in ("mean_Cv_Fy", "mean_Cv_Fy_ghost"):
         if key in metrics:
             print(f"{key} = {metrics[key]:.3f}")
+    for name, r in metrics.get("sensors", {}).items():
+        print(f"sensor {name}: vs generalised Wagner over {r['n_samples']} wetted samples, "
+              f"error of the mean {r['rel_error_of_mean']:+.3f}, mean |dev| / mean "
+              f"{r['mean_abs_dev_over_mean']:.3f}")
     for p in metrics["profiles"]:
         if "peak_Cp" in p:
             print(f"profile t = {p['t_s']:.4g} s: peak Cp (3-pt mean) {p['peak_Cp']:.2f} at z/h "

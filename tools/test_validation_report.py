@@ -58,10 +58,11 @@ def write_study(folder, grid, rows):
         "set": {}, "grid": grid, "variants": variants}))
 
 
-def run_report(studies, out):
+def run_report(studies, out, extra=()):
     """(exit status, stderr, report.md text or '') of the report over `studies`."""
     proc = subprocess.run([sys.executable, str(REPORT), "--studies", *map(str, studies), "--out",
-                           str(out)], capture_output=True, text=True, cwd=TOOLS.parent, check=False)
+                           str(out), *extra], capture_output=True, text=True, cwd=TOOLS.parent,
+                          check=False)
     md = out / "report.md"
     return proc.returncode, proc.stderr, md.read_text() if md.is_file() else ""
 
@@ -174,6 +175,30 @@ class ValidationReportTest(unittest.TestCase):
                 self.assertEqual(rc, 2, err)
                 self.assertIn(message, err)
                 self.assertIn(str(folder / "study.csv"), err)
+
+
+    def test_findings_must_cite_existing_runs(self):
+        """--findings: appended as written when every bullet cites an existing path; a bullet
+        without a citation, or citing a missing path, is exit status 2 naming file and line;
+        the study.csv is copied beside the report."""
+        write_study(self.dir / "ok", {"fluid.h0_m": [0.004]}, [([0.004], metric_cells(0.004, 1))])
+        good = self.dir / "good.md"
+        good.write_text("## Findings\n\n- **Agrees.** Shown by\n  `tools/wagner.py`.\n")
+        rc, err, md = run_report([self.dir / "ok"], self.dir / "r0", ["--findings", str(good)])
+        self.assertEqual(rc, 0, err)
+        self.assertIn("- **Agrees.** Shown by", md)
+        self.assertTrue((self.dir / "r0" / "ok_study.csv").is_file())
+        for name, text, message in (
+                ("uncited", "- **Claim.** no run\n  at all.\n", "bad.md:1: a finding cites no run"),
+                ("missing", "intro\n\n- **Claim.** see `docs/no/such/run`.\n",
+                 "bad.md:3: cited path not found: docs/no/such/run")):
+            with self.subTest(name):
+                bad = self.dir / "bad.md"
+                bad.write_text(text)
+                rc, err, _ = run_report([self.dir / "ok"], self.dir / f"r_{name}",
+                                        ["--findings", str(bad)])
+                self.assertEqual(rc, 2, err)
+                self.assertIn(message, err)
 
 
 if __name__ == "__main__":

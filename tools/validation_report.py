@@ -19,6 +19,7 @@ import csv
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import tomllib
@@ -170,6 +171,9 @@ def row_errors(row, study, stat, ref):
             i += 1
     else:
         cols.update({f"{q} vs {prim}, err of mean": of_mean[q] for q in both})
+    for key in sorted(k for k in nums if k.startswith("sensors.") and
+                      k.endswith(".rel_error_of_mean")):
+        cols[f"{key.split('.')[1]} vs Wagner, err of mean"] = nums[key]
     a, b = of_mean["Fy"], of_mean["Fy_ghost"]
     cols["Fy/Fy_ghost − 1"] = None if a is None or b is None else (1 + a) / (1 + b) - 1
     row["cols"] = cols
@@ -185,8 +189,19 @@ def front_and_knee(points):
         if points[i][1] < best:
             front.append(i)
             best = points[i][1]
-    factors = [math.inf if w1 <= 0 else 1.0 if e2 <= 0 else
-               (w2 / w1) ** (math.log(2.0) / math.log(e1 / e2))
+    def factor(w1, e1, w2, e2):
+        # (w2/w1)^(log 2 / log(e1/e2)) in log space: a gain within round-off (runs that agree to
+        # many digits) makes it overflow, and means that halving the error costs without bound.
+        if w1 <= 0:
+            return math.inf
+        if e2 <= 0:
+            return 1.0
+        if e1 / e2 <= 1.0:
+            return math.inf
+        log_f = math.log(w2 / w1) * math.log(2.0) / math.log(e1 / e2)
+        return math.inf if log_f > 700.0 else math.exp(log_f)
+
+    factors = [factor(w1, e1, w2, e2)
                for (w1, e1), (w2, e2) in zip([points[i] for i in front],
                                              [points[i] for i in front[1:]])]
     return front, factors, next((k for k, f in enumerate(factors) if f > KNEE_FACTOR),
@@ -420,6 +435,31 @@ def run_section(name, run_dir, args):
     return lines
 
 
+def findings_section(path):
+    """The hand-written comparison with the paper, appended as it is. Every bullet (a "- " line
+    and its indented continuation) must cite the run or study that shows it: a path in
+    backquotes that exists in the repository or under out/. A claim without its run is an error."""
+    text = path.read_text()
+    bullets, current = [], None  # [first line number, text]
+    for n, line in enumerate(text.splitlines(), start=1):
+        if line.startswith("- "):
+            current = [n, line]
+            bullets.append(current)
+        elif current is not None and line.startswith("  ") and line.strip():
+            current[1] += " " + line.strip()
+        else:
+            current = None
+    for n, bullet in bullets:
+        cited = [c for c in bullet.split("`")[1::2] if "/" in c and " " not in c.strip()]
+        if not cited:
+            raise StudyError(f"{path}:{n}: a finding cites no run (a path in backquotes)")
+        for c in cited:
+            if not (TOOLS.parent / c).exists():
+                raise StudyError(f"{path}:{n}: cited path not found: {c}")
+    return ["", f"Source: `{rel(path)}` (written by hand; each point cites its run).", "",
+            text.rstrip(), ""]
+
+
 def build_report(args):
     """Read the studies and runs, write OUT/report.md and the PNGs."""
     studies = [read_study(d) for d in args.studies]
@@ -444,7 +484,9 @@ def build_report(args):
     for n, study in enumerate(studies):
         analyse(study, args, ref)
         tag = study["name"] if study["name"] not in tags else f"{study['name']}_{n}"
+        shutil.copyfile(study["dir"] / "study.csv", out / f"{tag}_study.csv")
         lines += [f"## Study {study['name']}", ""] + study_source(study) + [""]
+        lines += [f"A copy of its study.csv: `{tag}_study.csv`.", ""]
         lines += study_table(study) + [""]
         if study["pts"]:
             plot_pareto(study, out / f"{tag}_pareto.png")
@@ -458,6 +500,8 @@ def build_report(args):
         tags.add(tag)
     for name, path in runs:
         lines += run_section(name, path, args)
+    if args.findings:
+        lines += findings_section(Path(args.findings))
     (out / "report.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {out / 'report.md'} ({len(studies)} studies, {len(runs)} runs)")
     return 0
@@ -471,6 +515,8 @@ def parse_args(argv):
     p.add_argument("--out", required=True, help="report folder (report.md and PNGs)")
     p.add_argument("--runs", nargs="+", default=[], metavar="NAME=RUN_DIR",
                    help="single runs to add a section for (figures, pressure fields)")
+    p.add_argument("--findings", default="", metavar="FILE",
+                   help="Markdown comparison with the paper to append; every bullet cites a run")
     p.add_argument("--error", choices=sorted(STATS), default="mean",
                    help="main error: error of the mean force (default), mean rel or mean |rel|")
     p.add_argument("--ratio-tol", type=float, default=0.03,

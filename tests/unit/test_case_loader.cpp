@@ -261,6 +261,8 @@ TEST(CaseLoader, ResolvedTomlWritesEveryKey) {
                                       "time.max_steps",
                                       "neighbours.skin_over_h0",
                                       "neighbours.sort_every",
+                                      "neighbours.skin_velocity_max",
+                                      "loads.sampling_k",
                                       "output.fields_every_s",
                                       "output.progress_every_s",
                                       "output.bodies_every_s",
