@@ -200,7 +200,9 @@ void FluidSolver::prepare(bool allow_reorder) {
   pushOutOfWalls();
   updatePressure();
   if (!force_rebuild_) {
-    ghosts_.refresh(ps_, walls_, ghost_opt_);
+    // The image shares change only at the start of a step (allow_reorder): every stage of a
+    // step sees the same images, as the right-hand side of one Runge-Kutta step must.
+    ghosts_.refresh(ps_, walls_, ghost_opt_, allow_reorder);
     if (!nl_.needsRebuild(ps_) && !hullsMovedTooFar()) return;
   }
   rebuild(allow_reorder);  // selects and refreshes the ghosts

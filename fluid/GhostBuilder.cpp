@@ -41,13 +41,19 @@ void GhostBuilder::select(ParticleSet& ps, const WallSet& walls, const std::vect
     }
   }
   ps.resizeGhosts(refs_.size());
+  shares_.clear();
   refresh(ps, walls, opt);
 }
 
-void GhostBuilder::refresh(ParticleSet& ps, const WallSet& walls, const GhostOptions& opt) const {
+void GhostBuilder::refresh(ParticleSet& ps, const WallSet& walls, const GhostOptions& opt,
+                           bool update_shares) {
   const bool hydrostatic = opt.pressure == GhostPressure::Hydrostatic && opt.gravity > 0.0;
   const std::size_t n_fluid = ps.fluidCount();
   const std::size_t n_ghost = refs_.size();
+  if (shares_.size() != n_ghost) {
+    shares_.assign(n_ghost, 1.0);
+    update_shares = true;
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t g = 0; g < n_ghost; ++g) {
     const GhostRef& r = refs_[g];
@@ -61,10 +67,11 @@ void GhostBuilder::refresh(ParticleSet& ps, const WallSet& walls, const GhostOpt
       area *= second.jacobian(x, y);
       second.apply(x, y, vx, vy);
     }
-    // A hull image counts only as far as it belongs at this stage's positions and pose.
-    const double share = walls.hullOf(static_cast<std::size_t>(r.first)) < 0
-                             ? 1.0
-                             : weight(ps, walls, r, x, y, opt.fade_band_h * ps.h[s]);
+    // A hull image counts only as far as it belongs at this step's positions and pose.
+    if (update_shares && walls.hullOf(static_cast<std::size_t>(r.first)) >= 0) {
+      shares_[g] = weight(ps, walls, r, x, y, opt.fade_band_h * ps.h[s]);
+    }
+    const double share = shares_[g];
     ps.x[row] = x;
     ps.y[row] = y;
     ps.vx[row] = vx;

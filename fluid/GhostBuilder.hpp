@@ -56,7 +56,10 @@ class GhostBuilder {
   void select(ParticleSet& ps, const WallSet& walls, const std::vector<double>& skins,
               const GhostOptions& opt);
   /// Refreshes every ghost row from its source (after the fluid state or a hull pose changed).
-  void refresh(ParticleSet& ps, const WallSet& walls, const GhostOptions& opt) const;
+  /// With `update_shares` false the hull images keep the shares of the last update, so that
+  /// the stages of one Runge-Kutta step see one set of images.
+  void refresh(ParticleSet& ps, const WallSet& walls, const GhostOptions& opt,
+               bool update_shares = true);
   /// The ghosts and their sources (row n_fluid + g is ghosts()[g]).
   const std::vector<GhostRef>& ghosts() const { return refs_; }
   /// Ghost rows that count (mass > 0) at the last refresh.
@@ -67,6 +70,7 @@ class GhostBuilder {
   static double weight(const ParticleSet& ps, const WallSet& walls, const GhostRef& r, double gx,
                        double gy, double band);
   std::vector<GhostRef> refs_;
+  std::vector<double> shares_;  // share of each ghost that counts (1 for fixed walls)
 };
 
 }  // namespace slamsph::fluid
