@@ -196,16 +196,16 @@ void FluidSolver::pushOutOfWalls() {
   counters_.pushed_out += moved;
 }
 
-void FluidSolver::prepare(bool allow_reorder) {
+void FluidSolver::prepare(bool step_start) {
   pushOutOfWalls();
   updatePressure();
   if (!force_rebuild_) {
-    // The image shares change only at the start of a step (allow_reorder): every stage of a
-    // step sees the same images, as the right-hand side of one Runge-Kutta step must.
-    ghosts_.refresh(ps_, walls_, ghost_opt_, allow_reorder);
+    // The image shares change only at the start of a step: every stage of a step sees the same
+    // images, as the right-hand side of one Runge-Kutta step must.
+    ghosts_.refresh(ps_, walls_, ghost_opt_, step_start);
     if (!nl_.needsRebuild(ps_) && !hullsMovedTooFar()) return;
   }
-  rebuild(allow_reorder);  // selects and refreshes the ghosts
+  rebuild(step_start);  // selects and refreshes the ghosts; rows are reordered only between steps
 }
 
 void FluidSolver::beginStep() {

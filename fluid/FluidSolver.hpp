@@ -124,7 +124,9 @@ class FluidSolver {
 
  private:
   void updatePressure();
-  void prepare(bool allow_reorder);
+  /// Wall push-out, pressures, ghost refresh and a list rebuild when due; `step_start` at the
+  /// start of a step (the ghost shares are updated, rows may be reordered), false at a stage.
+  void prepare(bool step_start);
   void rebuild(bool allow_reorder);
   void removeEscaped();
   void pushOutOfWalls();

@@ -25,7 +25,7 @@ void GhostBuilder::select(ParticleSet& ps, const WallSet& walls, const std::vect
       near[k] = false;
       if (!walls.mayReach(k, ps.x[i], ps.y[i], reach)) continue;
       if (walls.hullOf(k) >= 0) {
-        // Every face within reach, facing or not: the refresh decides at each stage.
+        // Every face within reach, facing or not: the refresh decides at each step.
         near[k] = walls.segmentDistance(k, ps.x[i], ps.y[i]) < reach;
       } else {
         const double d = walls.facingDistance(k, ps.x[i], ps.y[i]);

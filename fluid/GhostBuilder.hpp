@@ -43,12 +43,12 @@ struct GhostOptions {
 /// concave corner it is near to both walls of. On a hull the selection is a superset: every face
 /// within reach, facing or not, and every concave corner of two such faces. The ghost rows and
 /// their sources are then fixed until the next build (the neighbour list holds them); each
-/// Runge-Kutta stage refreshes positions, velocities and the copied P, ρ, c, h, m, and gives a
-/// hull image its mass in the share it belongs at that stage (the source faces the face, and
-/// WallSet::imageWeight: the face is the nearest part of the hull, cross-faded at the bisector
-/// of two faces). An image that does not belong has mass 0, so it adds nothing to any sum: the set
-/// of images that count follows the particles and the body between builds, and never depends on
-/// when the list was built.
+/// Runge-Kutta stage refreshes positions, velocities and the copied P, ρ, c, h, m. At the start
+/// of each step (and at a build) a hull image gets its mass in the share it belongs (the source
+/// faces the face, and WallSet::imageWeight: the face is the nearest part of the hull,
+/// cross-faded at the bisector of two faces), held through the step's stages. An image that does
+/// not belong has mass 0, so it adds nothing to any sum: the set of images that count follows
+/// the particles and the body between builds, whenever the list was built.
 class GhostBuilder {
  public:
   /// Chooses the ghosts for the current fluid positions and resizes the ghost rows.
