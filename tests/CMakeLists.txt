@@ -38,3 +38,8 @@ endif()
 add_test(NAME validation_report COMMAND /usr/bin/python3
          ${CMAKE_SOURCE_DIR}/tools/test_validation_report.py)
 set_tests_properties(validation_report PROPERTIES LABELS unit TIMEOUT 300)
+
+# The momentum-theory force of tools/wagner.py (the reference of tools/zhao_compare.py's point
+# check) against the similarity law, a finite difference and the RK4 drop model.
+add_test(NAME wagner_tools COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/test_wagner.py)
+set_tests_properties(wagner_tools PROPERTIES LABELS unit TIMEOUT 120)

@@ -247,6 +247,20 @@ def generalised_force(t, history, beta_rad, rho=RHO_WATER, clip="positive", cp_c
     return out
 
 
+def momentum_force(t, history, rho=RHO_WATER, coeff=SIMILARITY_CV_30):
+    """Momentum-theory force per unit length [N/m] on a prescribed V(t), F = d(m_a V)/dt.
+
+    m_a = C rho h^2 / 2 (the drop model's added mass), so F = C rho h V^2 + C rho h^2 V' / 2:
+    C rho V^3 t at constant V (the similarity solution), and the added-mass term of a
+    decelerating entry otherwise. Holds until the spray roots reach the knuckles.
+    """
+    t = np.atleast_1d(np.asarray(t, dtype=float))
+    h = history.penetration(t)
+    v = history.velocity(t)
+    f = coeff * rho * h * v * v + 0.5 * coeff * rho * h * h * history.acceleration(t)
+    return np.where(t > 0.0, f, 0.0)
+
+
 def drop_model(v0_ms=6.15, mass_kg_per_m=241.0, rho=RHO_WATER, coeff=SIMILARITY_CV_30, g=GRAVITY,
                t_end_s=0.025, dt_s=1.0e-5):
     """Momentum-theory 1-DOF drop, (M + m_a) V' = M g - C rho h V^2, m_a = C rho h^2 / 2 (RK4).
