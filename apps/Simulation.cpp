@@ -226,6 +226,7 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     fig.neighbour_rebuilds = fluid_.neighbours().builds();
     fig.peak_memory_bytes = peakMemoryBytes();
     fig.extra_numbers["wall_push_outs"] = static_cast<double>(c.pushed_out);
+    fig.extra_numbers["neighbour_rebuilds_inside_step"] = static_cast<double>(c.builds_inside_step);
     fig.extra_numbers["particles_removed_mass_kg"] = c.removed_mass;
     fig.extra_numbers["particle_force_evaluations_per_s"] =
         segment > 0.0 ? c.particle_evaluations / segment : 0.0;

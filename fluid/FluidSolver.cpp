@@ -110,14 +110,18 @@ std::size_t FluidSolver::removeInsideHulls() {
   return removed;
 }
 
-bool FluidSolver::hullsMovedTooFar() const {
+bool FluidSolver::hullsMovedTooFar(double dt_ahead) const {
   // A hull point moves by at most |ΔG| + |Δθ|·R; with the particles' own skin/2 this keeps
-  // the relative motion within the skin that the ghost reach and the list allow for.
+  // the relative motion within the skin that the ghost reach and the list allow for. With
+  // dt_ahead > 0, also true when a further dt_ahead of the present velocities would get there.
   for (std::size_t k = 0; k < walls_.hullCount(); ++k) {
-    const bodies::Pose2& now = walls_.hullMotion(static_cast<int>(k)).pose;
+    const HullMotion& motion = walls_.hullMotion(static_cast<int>(k));
+    const bodies::Pose2& now = motion.pose;
     const bodies::Pose2& then = hull_pose_built_[k];
-    const double moved = std::hypot(now.x - then.x, now.y - then.y) +
-                         std::abs(now.theta - then.theta) * walls_.hullRadius(static_cast<int>(k));
+    const double radius = walls_.hullRadius(static_cast<int>(k));
+    const double moved =
+        std::hypot(now.x - then.x, now.y - then.y) + std::abs(now.theta - then.theta) * radius +
+        dt_ahead * (std::hypot(motion.vx, motion.vy) + std::abs(motion.omega) * radius);
     if (moved > 0.5 * prm_.skin) return true;
   }
   return false;
@@ -199,11 +203,19 @@ void FluidSolver::pushOutOfWalls() {
 void FluidSolver::prepare(bool step_start) {
   pushOutOfWalls();
   updatePressure();
+  // At a step's start the list is rebuilt early when the coming step would make it due: a
+  // look-ahead of 1.25 CFL steps (the step the integrator takes next is at most one; the 0.25
+  // covers the change of velocity within it) at the present velocities. A build inside a step
+  // re-selects the images and so changes their shares between the stages; it remains the
+  // fallback that keeps the list exact, and counters().builds_inside_step counts it. The
+  // look-ahead is a function of the state alone, so a resumed run decides as the first did.
+  const double dt_ahead = step_start ? 1.25 * stableTimeStep() : 0.0;
   if (!force_rebuild_) {
     // The image shares change only at the start of a step: every stage of a step sees the same
     // images, as the right-hand side of one Runge-Kutta step must.
     ghosts_.refresh(ps_, walls_, ghost_opt_, step_start);
-    if (!nl_.needsRebuild(ps_) && !hullsMovedTooFar()) return;
+    if (!nl_.needsRebuild(ps_, dt_ahead) && !hullsMovedTooFar(dt_ahead)) return;
+    if (!step_start) ++counters_.builds_inside_step;
   }
   rebuild(step_start);  // selects and refreshes the ghosts; rows are reordered only between steps
 }

@@ -50,12 +50,13 @@ struct HullWrench {
 
 /// Counters a run reports.
 struct FluidCounters {
-  long rate_evaluations = 0;          ///< right-hand-side evaluations
-  double particle_evaluations = 0.0;  ///< Σ fluid particles over evaluations
-  double pair_entries = 0.0;          ///< Σ Verlet entries over evaluations
-  std::size_t removed = 0;            ///< fluid particles removed (left the domain)
-  double removed_mass = 0.0;          ///< their mass [kg/m]
-  std::size_t pushed_out = 0;         ///< times a particle was put back out of a hull
+  long rate_evaluations = 0;           ///< right-hand-side evaluations
+  double particle_evaluations = 0.0;   ///< Σ fluid particles over evaluations
+  double pair_entries = 0.0;           ///< Σ Verlet entries over evaluations
+  std::size_t removed = 0;             ///< fluid particles removed (left the domain)
+  double removed_mass = 0.0;           ///< their mass [kg/m]
+  std::size_t pushed_out = 0;          ///< times a particle was put back out of a hull
+  std::size_t builds_inside_step = 0;  ///< list builds at an RK stage (not at a step's start)
 };
 
 /// Fluid state, ghosts, neighbour list and rates; advanced by rk3Step().
@@ -132,7 +133,7 @@ class FluidSolver {
   void pushOutOfWalls();
   void selectNearWalls();
   void rowSkins(std::vector<double>& skins);
-  bool hullsMovedTooFar() const;
+  bool hullsMovedTooFar(double dt_ahead) const;
 
   FluidParams prm_;
   TaitEos eos_;

@@ -30,8 +30,9 @@ class NeighbourList {
   /// Hands the skins of the last build over (for their storage); the list must then be rebuilt
   /// before it is used again.
   std::vector<double> releaseSkins() { return std::move(s_built_); }
-  /// True when some row k has moved more than s_k/2 since the build, or rows were added.
-  bool needsRebuild(const ParticleSet& ps) const;
+  /// True when some row k has moved more than s_k/2 since the build, or rows were added; with
+  /// `dt_ahead` > 0, also when it would do so after moving a further dt_ahead·|v_k|.
+  bool needsRebuild(const ParticleSet& ps, double dt_ahead = 0.0) const;
 
   /// First entry of row i in neighbours().
   const std::vector<std::uint32_t>& offsets() const { return offsets_; }

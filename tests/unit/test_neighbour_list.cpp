@@ -83,6 +83,22 @@ TEST(NeighbourList, StaysCompleteAfterMotionUpToHalfTheSkin) {
   EXPECT_TRUE(nl.needsRebuild(ps));
 }
 
+// The look-ahead of a step's start (FluidSolver::prepare): a row that has moved d < s/2 is due
+// when d + dt_ahead·|v| > s/2, and not when the sum stays below s/2.
+TEST(NeighbourList, LookAheadCountsTheComingDisplacement) {
+  ParticleSet ps = randomCloud(200, 0.01, 1.0, 21);
+  NeighbourList nl;
+  const double skin = 0.004;
+  nl.build(ps, skin);
+  ps.x[7] += 0.3 * skin;  // moved 0.3 s
+  ps.vx[7] = 2.0;         // [m/s]
+  EXPECT_FALSE(nl.needsRebuild(ps));
+  EXPECT_FALSE(nl.needsRebuild(ps, 0.19 * skin / 2.0));  // 0.3 s + 0.19 s < s/2
+  EXPECT_TRUE(nl.needsRebuild(ps, 0.21 * skin / 2.0));   // 0.3 s + 0.21 s > s/2
+  ps.vx[7] = -2.0;  // the bound counts the speed, not the direction
+  EXPECT_TRUE(nl.needsRebuild(ps, 0.21 * skin / 2.0));
+}
+
 TEST(NeighbourList, IsSymmetric) {
   ParticleSet ps = randomCloud(800, 0.01, 3.0, 5);
   NeighbourList nl;
