@@ -67,6 +67,45 @@ void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
   }
 }
 
+std::vector<std::size_t> CellGrid::cellOrder(const std::vector<double>& x,
+                                             const std::vector<double>& y, std::size_t n,
+                                             double cell) {
+  static_assert(sizeof(std::size_t) == 8, "the key packs the cell and the index in 64 bits");
+  if (n == 0) return {};
+  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin;
+  double xmax = -xmin, ymax = -xmin;
+  for (std::size_t k = 0; k < n; ++k) {
+    xmin = std::min(xmin, x[k]);
+    xmax = std::max(xmax, x[k]);
+    ymin = std::min(ymin, y[k]);
+    ymax = std::max(ymax, y[k]);
+  }
+  if (!std::isfinite(xmin + xmax + ymin + ymax)) {
+    throw std::runtime_error("CellGrid: non-finite particle position");
+  }
+  // The cells of build() with the same origin and counts, so the same cell of every point.
+  CellGrid geometry;
+  geometry.cell_ = cell;
+  geometry.x0_ = xmin;
+  geometry.y0_ = ymin;
+  geometry.nx_ = static_cast<int>((xmax - xmin) / cell) + 1;
+  geometry.ny_ = static_cast<int>((ymax - ymin) / cell) + 1;
+  if (static_cast<double>(geometry.nx_) * geometry.ny_ > 4.0e8 || n > 0xffffffffu) {
+    throw std::runtime_error("CellGrid: domain too large for the cell size");
+  }
+  std::vector<std::size_t> key(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto c =
+        static_cast<std::size_t>(geometry.row(y[k])) * static_cast<std::size_t>(geometry.nx_) +
+        static_cast<std::size_t>(geometry.column(x[k]));
+    key[k] = (c << 32) | k;
+  }
+  std::sort(key.begin(), key.end());
+  for (std::size_t& k : key)
+    k &= 0xffffffffu;
+  return key;
+}
+
 int CellGrid::column(double x) const {
   const int c = static_cast<int>(std::floor((x - x0_) / cell_));
   return std::clamp(c, 0, nx_ - 1);

@@ -2,6 +2,7 @@
 /// @file CellGrid.hpp
 /// Uniform cell grid over a subset of particles (counting sort by cell).
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -17,6 +18,13 @@ class CellGrid {
   void build(const std::vector<double>& x, const std::vector<double>& y,
              const std::vector<double>& h, const std::vector<std::uint32_t>& members, double cell,
              const std::vector<double>* s = nullptr);
+
+  /// The order build() sorts the points 0..n−1 into (row-major cells of size `cell`, by index
+  /// within a cell), computed by sorting one 64-bit key per point: none of the grid's per-cell
+  /// arrays, which over a whole basin at the finest cell size outweigh the particles.
+  static std::vector<std::size_t> cellOrder(const std::vector<double>& x,
+                                            const std::vector<double>& y, std::size_t n,
+                                            double cell);
 
   /// Cell size [m].
   double cellSize() const { return cell_; }

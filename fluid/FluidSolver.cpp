@@ -55,20 +55,14 @@ void FluidSolver::removeEscaped() {
 void FluidSolver::rebuild(bool allow_reorder) {
   if (allow_reorder && prm_.sort_every > 0 && nl_.builds() >= last_sort_build_ + prm_.sort_every) {
     last_sort_build_ = nl_.builds();
-    // Reorder fluid rows by cell (row-major) for memory locality.
+    // Reorder fluid rows by cell (row-major) for memory locality. CellGrid::cellOrder gives
+    // the order of a grid of the finest cells without building one: over the whole basin its
+    // per-cell arrays would be the run's peak memory.
     const std::size_t n = ps_.fluidCount();
-    std::vector<std::uint32_t> members(n);
     double h_min = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-      members[i] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i)
       h_min = std::min(h_min, ps_.h[i]);
-    }
-    if (n > 0) {
-      CellGrid grid;
-      grid.build(ps_.x, ps_.y, ps_.h, members, 2.0 * h_min + prm_.skin);
-      std::vector<std::size_t> order(grid.sorted().begin(), grid.sorted().end());
-      ps_.permuteFluid(order);
-    }
+    if (n > 0) ps_.permuteFluid(CellGrid::cellOrder(ps_.x, ps_.y, n, 2.0 * h_min + prm_.skin));
   }
   std::vector<double> skins = nl_.releaseSkins();  // its storage, reused: one copy of the skins
   rowSkins(skins);

@@ -6,6 +6,7 @@
 #include <random>
 #include <set>
 
+#include "fluid/CellGrid.hpp"
 #include "fluid/NeighbourList.hpp"
 
 using namespace slamsph::fluid;
@@ -97,6 +98,22 @@ TEST(NeighbourList, LookAheadCountsTheComingDisplacement) {
   EXPECT_TRUE(nl.needsRebuild(ps, 0.21 * skin / 2.0));   // 0.3 s + 0.21 s > s/2
   ps.vx[7] = -2.0;  // the bound counts the speed, not the direction
   EXPECT_TRUE(nl.needsRebuild(ps, 0.21 * skin / 2.0));
+}
+
+// The cell order of the particle sort is the order a CellGrid sorts its members into.
+TEST(CellGrid, CellOrderEqualsTheGridsSortedOrder) {
+  ParticleSet ps = randomCloud(3000, 0.01, 3.0, 23);
+  std::vector<std::uint32_t> members(ps.size());
+  for (std::size_t k = 0; k < members.size(); ++k)
+    members[k] = static_cast<std::uint32_t>(k);
+  for (double cell : {0.005, 0.021, 0.3}) {
+    CellGrid grid;
+    grid.build(ps.x, ps.y, ps.h, members, cell);
+    const std::vector<std::size_t> order = CellGrid::cellOrder(ps.x, ps.y, ps.size(), cell);
+    ASSERT_EQ(order.size(), grid.sorted().size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+      ASSERT_EQ(order[k], grid.sorted()[k]) << "cell " << cell << ", position " << k;
+  }
 }
 
 TEST(NeighbourList, IsSymmetric) {
