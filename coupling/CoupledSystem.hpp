@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bodies/HullPolygon.hpp"
@@ -30,6 +31,10 @@ enum class MotionMode {
 
 /// One rigid body of a scene. Its hull is wall `index` of the fluid (the same order).
 struct CoupledBody {
+  /// A fixed body called `name` with the hull `hull` (body frame, origin at G).
+  CoupledBody(std::string name_in, bodies::HullPolygon hull_in)
+      : name(std::move(name_in)), hull(std::move(hull_in)) {}
+
   std::string name;                        ///< name in outputs
   bodies::HullPolygon hull;                ///< body frame, origin at G
   MotionMode mode = MotionMode::Fixed;     ///< motion mode
