@@ -1,11 +1,45 @@
 #include "fluid/CellGrid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace slamsph::fluid {
+
+namespace {
+/// The bounding box {xmin, xmax, ymin, ymax} of the points index(0) ... index(count − 1).
+template <class Index>
+std::array<double, 4> boundingBox(const std::vector<double>& x, const std::vector<double>& y,
+                                  std::size_t count, Index index) {
+  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin;
+  double xmax = -xmin, ymax = -xmin;
+  for (std::size_t m = 0; m < count; ++m) {
+    const std::size_t k = index(m);
+    xmin = std::min(xmin, x[k]);
+    xmax = std::max(xmax, x[k]);
+    ymin = std::min(ymin, y[k]);
+    ymax = std::max(ymax, y[k]);
+  }
+  return {xmin, xmax, ymin, ymax};
+}
+}  // namespace
+
+void CellGrid::setGeometry(const std::array<double, 4>& box, double cell) {
+  const auto [xmin, xmax, ymin, ymax] = box;
+  if (!std::isfinite(xmin + xmax + ymin + ymax)) {
+    throw std::runtime_error("CellGrid: non-finite particle position");
+  }
+  cell_ = cell;
+  x0_ = xmin;
+  y0_ = ymin;
+  nx_ = static_cast<int>((xmax - xmin) / cell) + 1;
+  ny_ = static_cast<int>((ymax - ymin) / cell) + 1;
+  if (static_cast<double>(nx_) * ny_ > 4.0e8) {
+    throw std::runtime_error("CellGrid: domain too large for the cell size");
+  }
+}
 
 void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
                      const std::vector<double>& h, const std::vector<std::uint32_t>& members,
@@ -21,24 +55,7 @@ void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
     start_.assign(1, 0);
     return;
   }
-  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin;
-  double xmax = -xmin, ymax = -xmin;
-  for (std::uint32_t k : members) {
-    xmin = std::min(xmin, x[k]);
-    xmax = std::max(xmax, x[k]);
-    ymin = std::min(ymin, y[k]);
-    ymax = std::max(ymax, y[k]);
-  }
-  if (!std::isfinite(xmin + xmax + ymin + ymax)) {
-    throw std::runtime_error("CellGrid: non-finite particle position");
-  }
-  x0_ = xmin;
-  y0_ = ymin;
-  nx_ = static_cast<int>((xmax - xmin) / cell) + 1;
-  ny_ = static_cast<int>((ymax - ymin) / cell) + 1;
-  if (static_cast<double>(nx_) * ny_ > 4.0e8) {
-    throw std::runtime_error("CellGrid: domain too large for the cell size");
-  }
+  setGeometry(boundingBox(x, y, members.size(), [&](std::size_t m) { return members[m]; }), cell);
   const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_;
   start_.assign(ncell + 1, 0);
   cell_of_.resize(members.size());
@@ -72,27 +89,10 @@ std::vector<std::size_t> CellGrid::cellOrder(const std::vector<double>& x,
                                              double cell) {
   static_assert(sizeof(std::size_t) == 8, "the key packs the cell and the index in 64 bits");
   if (n == 0) return {};
-  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin;
-  double xmax = -xmin, ymax = -xmin;
-  for (std::size_t k = 0; k < n; ++k) {
-    xmin = std::min(xmin, x[k]);
-    xmax = std::max(xmax, x[k]);
-    ymin = std::min(ymin, y[k]);
-    ymax = std::max(ymax, y[k]);
-  }
-  if (!std::isfinite(xmin + xmax + ymin + ymax)) {
-    throw std::runtime_error("CellGrid: non-finite particle position");
-  }
-  // The cells of build() with the same origin and counts, so the same cell of every point.
+  if (n > 0xffffffffu) throw std::runtime_error("CellGrid: more points than a 32-bit index");
+  // The cells of build(), same origin and counts: every point falls in the same cell.
   CellGrid geometry;
-  geometry.cell_ = cell;
-  geometry.x0_ = xmin;
-  geometry.y0_ = ymin;
-  geometry.nx_ = static_cast<int>((xmax - xmin) / cell) + 1;
-  geometry.ny_ = static_cast<int>((ymax - ymin) / cell) + 1;
-  if (static_cast<double>(geometry.nx_) * geometry.ny_ > 4.0e8 || n > 0xffffffffu) {
-    throw std::runtime_error("CellGrid: domain too large for the cell size");
-  }
+  geometry.setGeometry(boundingBox(x, y, n, [](std::size_t k) { return k; }), cell);
   std::vector<std::size_t> key(n);
   for (std::size_t k = 0; k < n; ++k) {
     const auto c =

@@ -2,6 +2,7 @@
 /// @file CellGrid.hpp
 /// Uniform cell grid over a subset of particles (counting sort by cell).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -54,6 +55,10 @@ class CellGrid {
   bool empty() const { return sorted_.empty(); }
 
  private:
+  /// Origin, cell size and counts for the box {xmin, xmax, ymin, ymax}; throws when the box is
+  /// not finite or needs more than 4·10⁸ cells.
+  void setGeometry(const std::array<double, 4>& box, double cell);
+
   double cell_ = 1.0, x0_ = 0.0, y0_ = 0.0;
   int nx_ = 0, ny_ = 0;
   std::vector<std::uint32_t> start_;

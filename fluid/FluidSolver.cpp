@@ -361,15 +361,22 @@ FluidRestart FluidSolver::restartState() const {
 FluidRestartView FluidSolver::restartView() const {
   const std::size_t n = ps_.fluidCount();
   auto first = [n](const auto& v) { return std::span(v.data(), n); };
-  FluidRestartView r;
-  r.x = first(ps_.x);
-  r.y = first(ps_.y);
-  r.vx = first(ps_.vx);
-  r.vy = first(ps_.vy);
-  r.rho = first(ps_.rho);
-  r.h = first(ps_.h);
-  r.m = first(ps_.m);
-  r.id = first(ps_.id);
+  // every field named (the list and removal fields are filled below)
+  FluidRestartView r{first(ps_.x),
+                     first(ps_.y),
+                     first(ps_.vx),
+                     first(ps_.vy),
+                     first(ps_.rho),
+                     first(ps_.h),
+                     first(ps_.m),
+                     first(ps_.id),
+                     {},
+                     {},
+                     {},
+                     {},
+                     0,
+                     0,
+                     0.0};
   if (!force_rebuild_ && nl_.builds() > 0 && nl_.builtX().size() >= n) {
     r.x_built = first(nl_.builtX());
     r.y_built = first(nl_.builtY());

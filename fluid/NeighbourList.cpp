@@ -131,23 +131,16 @@ bool NeighbourList::needsRebuild(const ParticleSet& ps, double dt_ahead) const {
   if (ps.size() != x_built_.size() || builds_ == 0) return true;
   const std::size_t n = ps.size();
   bool moved = false;
-  if (dt_ahead <= 0.0) {
-#pragma omp parallel for schedule(static) reduction(|| : moved)
-    for (std::size_t k = 0; k < n; ++k) {
-      const double dx = ps.x[k] - x_built_[k], dy = ps.y[k] - y_built_[k];
-      const double limit2 = 0.25 * s_built_[k] * s_built_[k];
-      moved = moved || (dx * dx + dy * dy > limit2) || !(dx * dx + dy * dy >= 0.0);
-    }
-    return moved;
-  }
+  const bool ahead = dt_ahead > 0.0;  // the stages test without look-ahead: no speed needed
 #pragma omp parallel for schedule(static) reduction(|| : moved)
   for (std::size_t k = 0; k < n; ++k) {
     const double dx = ps.x[k] - x_built_[k], dy = ps.y[k] - y_built_[k];
     // |moved so far| + dt_ahead·|v| > s/2, by the triangle inequality a bound on the position
     // after the look-ahead
-    const double limit =
-        0.5 * s_built_[k] - dt_ahead * std::sqrt(ps.vx[k] * ps.vx[k] + ps.vy[k] * ps.vy[k]);
-    moved = moved || !(limit > 0.0) || (dx * dx + dy * dy > limit * limit) ||
+    const double coming =
+        ahead ? dt_ahead * std::sqrt(ps.vx[k] * ps.vx[k] + ps.vy[k] * ps.vy[k]) : 0.0;
+    const double limit = 0.5 * s_built_[k] - coming;
+    moved = moved || !(limit >= 0.0) || (dx * dx + dy * dy > limit * limit) ||
             !(dx * dx + dy * dy >= 0.0);
   }
   return moved;

@@ -80,7 +80,9 @@ TEST(HullGhosts, ConvexCornersOfTheZhaoWedge) {
   EXPECT_GT(solver.ghosts().activeCount(p), 100u);
   // Every ghost that counts lies inside the hull, none in the fluid.
   for (std::size_t g = p.fluidCount(); g < p.size(); ++g) {
-    if (p.m[g] > 0.0) EXPECT_TRUE(solver.walls().insideHull(0, p.x[g], p.y[g]));
+    if (p.m[g] > 0.0) {
+      EXPECT_TRUE(solver.walls().insideHull(0, p.x[g], p.y[g]));
+    }
   }
 }
 

@@ -40,8 +40,12 @@ void expectMatchesBruteForce(const ParticleSet& ps, const NeighbourList& nl, dou
       if (j == i) continue;
       const double r = std::hypot(ps.x[i] - ps.x[j], ps.y[i] - ps.y[j]);
       const double cut = 2.0 * std::max(ps.h[i], ps.h[j]);
-      if (r < cut) EXPECT_TRUE(got.count(static_cast<std::uint32_t>(j))) << i << " misses " << j;
-      if (got.count(static_cast<std::uint32_t>(j))) EXPECT_LT(r, cut + skin_at_build + slack);
+      if (r < cut) {
+        EXPECT_TRUE(got.count(static_cast<std::uint32_t>(j))) << i << " misses " << j;
+      }
+      if (got.count(static_cast<std::uint32_t>(j))) {
+        EXPECT_LT(r, cut + skin_at_build + slack);
+      }
     }
   }
 }
