@@ -201,6 +201,11 @@ struct RunConfig {
   /// A run fails when a fluid particle gets deeper inside a hull than this many of its h
   /// (0: never) [-].
   double hull_penetration_limit_over_h = 1.0;
+  /// Memory a run may take [GB]: a case estimated to need more is refused before it allocates
+  /// (0: the physical memory less a margin, apps/CostEstimate.hpp).
+  double max_memory_gb = 0.0;
+  /// Bodies whose hulls overlap at t = 0 are an error unless this is true (contact intended).
+  bool allow_overlapping_bodies = false;
 };
 
 /// The whole case.

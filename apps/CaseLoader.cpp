@@ -214,6 +214,8 @@ RunConfig readRun(TableReader reader) {
   readPositive(reader, "mach_limit", run.mach_limit);
   readPositive(reader, "mach_limit_steps", run.mach_limit_steps);
   readNonNegative(reader, "hull_penetration_limit_over_h", run.hull_penetration_limit_over_h);
+  readNonNegative(reader, "max_memory_gb", run.max_memory_gb);
+  reader.read("allow_overlapping_bodies", run.allow_overlapping_bodies);
   reader.finish();
   return run;
 }
@@ -450,6 +452,11 @@ CaseConfig parseCase(std::string_view toml_text, const std::string& source_name,
 }
 
 CaseConfig loadCase(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw CaseError({path, 0, "", "is a directory, not a case file (give the path of a .toml "
+                                  "case file, e.g. cases/zhao_wedge_imposed.toml)"});
+  }
   std::ifstream file(path, std::ios::binary);
   if (!file) throw CaseError({path, 0, "", "cannot open the case file"});
   std::ostringstream text;

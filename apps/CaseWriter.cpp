@@ -118,6 +118,8 @@ void writeTimeNeighboursOutputRun(std::ostream& out, const CaseConfig& config) {
   writeNumber(out, "mach_limit", config.run.mach_limit);
   writeInteger(out, "mach_limit_steps", config.run.mach_limit_steps);
   writeNumber(out, "hull_penetration_limit_over_h", config.run.hull_penetration_limit_over_h);
+  writeNumber(out, "max_memory_gb", config.run.max_memory_gb);
+  writeBool(out, "allow_overlapping_bodies", config.run.allow_overlapping_bodies);
 }
 
 void writeHull(std::ostream& out, const HullConfig& hull) {

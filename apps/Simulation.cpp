@@ -111,10 +111,6 @@ double Simulation::skippedTime() const {
                   cfg_.time.end_s);
 }
 
-long Simulation::estimatedSteps() {
-  return static_cast<long>(std::ceil((cfg_.time.end_s - skippedTime()) / firstTimeStep()));
-}
-
 RunOutcome Simulation::run(const RunOptions& opt) {
   namespace fs = std::filesystem;
   const int threads = opt.threads > 0 ? opt.threads : cfg_.run.threads;

@@ -47,9 +47,6 @@ class Simulation {
   double firstTimeStep();
   /// Simulated time a ballistic start would skip [s].
   double skippedTime() const;
-  /// The estimated number of steps to the end time, after any ballistic start (first step
-  /// held constant).
-  long estimatedSteps();
   /// A bound of the flow speed the case will reach, for the weak-compressibility check
   /// (c0 ≥ 10·U): √(2gH) of the fluid column, imposed body speeds, free-fall impact speeds.
   double expectedSpeed() const;

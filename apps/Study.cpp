@@ -244,7 +244,7 @@ Study::Job Study::startRun(std::size_t variant) {
   if (resume) {
     args.insert(args.end(), {"--resume", dir});
   } else {
-    args.insert(args.end(), {spec_.case_path, "--out", dir});
+    args.insert(args.end(), {spec_.case_path, "--out", dir, "--overwrite"});
   }
   args.insert(args.end(), {"--quiet", "--threads", std::to_string(threads_)});
   if (!resume) {

@@ -1,6 +1,8 @@
 /// @file main.cpp
 /// The `slamsph` command-line interface: run, check, study, --version, --help.
 
+#include <omp.h>
+
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -10,6 +12,8 @@
 
 #include "apps/CaseError.hpp"
 #include "apps/CaseLoader.hpp"
+#include "apps/CostEstimate.hpp"
+#include "apps/RunFolder.hpp"
 #include "apps/Simulation.hpp"
 #include "apps/Study.hpp"
 #include "apps/Version.hpp"
@@ -22,7 +26,8 @@ constexpr const char* kHelp =
     "slamsph — 2-D SPH slamming solver (Oger et al. 2006)\n"
     "\n"
     "usage:\n"
-    "  slamsph run CASE.toml [--out DIR] [--set key.path=value]... [--threads N] [--quiet]\n"
+    "  slamsph run CASE.toml [--out DIR] [--overwrite] [--set key.path=value]... [--threads N]\n"
+    "              [--quiet]\n"
     "  slamsph run --resume DIR [--threads N] [--quiet]\n"
     "  slamsph check CASE.toml [--set key.path=value]...\n"
     "  slamsph study STUDY.toml [--jobs N] [--threads N] [--quiet] [--dry-run]\n"
@@ -34,7 +39,9 @@ constexpr const char* kHelp =
 
 constexpr const char* kRunHelp =
     "slamsph run CASE.toml [options]\n"
-    "  --out DIR            output folder (default out/<case name>)\n"
+    "  --out DIR            output folder (default out/<case name>); one that holds another\n"
+    "                       run's results is refused unless --overwrite is given\n"
+    "  --overwrite          replace the results of an earlier run in the output folder\n"
     "  --set key.path=VAL   override any case key, e.g. --set fluid.h0_m=0.0024\n"
     "  --threads N          OpenMP threads (default: the case's run.threads, else all cores)\n"
     "  --quiet              no progress output\n"
@@ -65,6 +72,7 @@ struct CommandLine {
   int threads = 0;
   bool quiet = false;
   bool help = false;
+  bool overwrite = false;  ///< run: --overwrite
   std::string resume_dir;
   int jobs = 0;          ///< study: --jobs
   bool dry_run = false;  ///< study: --dry-run
@@ -90,6 +98,7 @@ int positiveInteger(const std::string& option, const std::string& v) {
 /// Options of one command that another command does not take.
 void checkOptionsOf(const CommandLine& cl) {
   const bool study = cl.command == "study";
+  if (cl.overwrite && cl.command != "run") throw UsageError("--overwrite belongs to 'run'");
   if (!study && (cl.jobs > 0 || cl.dry_run)) {
     throw UsageError("--jobs and --dry-run belong to 'study'");
   }
@@ -121,6 +130,8 @@ CommandLine parse(int argc, char** argv) {
       cl.threads = positiveInteger(a, value("--threads"));
     else if (a == "--jobs")
       cl.jobs = positiveInteger(a, value("--jobs"));
+    else if (a == "--overwrite")
+      cl.overwrite = true;
     else if (a == "--dry-run")
       cl.dry_run = true;
     else if (a == "--resume")
@@ -137,9 +148,10 @@ CommandLine parse(int argc, char** argv) {
   checkOptionsOf(cl);
   if (!cl.resume_dir.empty()) {
     if (cl.command != "run") throw UsageError("--resume belongs to 'run'");
-    if (!cl.case_path.empty() || !cl.overrides.empty() || !cl.out_dir.empty()) {
+    if (!cl.case_path.empty() || !cl.overrides.empty() || !cl.out_dir.empty() || cl.overwrite) {
       throw UsageError(
-          "--resume DIR takes the case from DIR/case.toml: no CASE.toml, --set or --out");
+          "--resume DIR takes the case from DIR/case.toml: no CASE.toml, --set, --out or "
+          "--overwrite");
     }
     cl.case_path = (std::filesystem::path(cl.resume_dir) / "case.toml").string();
   }
@@ -150,15 +162,36 @@ CommandLine parse(int argc, char** argv) {
   return cl;
 }
 
+/// Threads a run of `cfg` uses: --threads, else run.threads, else OpenMP's default.
+int threadsFor(const CommandLine& cl, const slamsph::app::CaseConfig& cfg) {
+  if (cl.threads > 0) return cl.threads;
+  return cfg.run.threads > 0 ? cfg.run.threads : omp_get_max_threads();
+}
+
+/// Prints what the case will cost (before anything is allocated), refuses it when it needs
+/// more memory than allowed, then measures the step rate on this machine and prints the wall
+/// time again with it.
+void printCost(const CommandLine& cl, const slamsph::app::CaseConfig& cfg) {
+  namespace app = slamsph::app;
+  const app::CostEstimate estimate = app::estimateCost(cfg, threadsFor(cl, cfg));
+  const double limit = app::memoryLimitBytes(cfg);
+  std::printf("\n%s", app::describeCost(estimate, limit).c_str());
+  std::fflush(stdout);
+  app::refuseIfTooLarge(cfg, estimate);
+  const app::CostEstimate measured =
+      app::withMeasuredRate(estimate, app::measureRate(cfg, estimate.threads));
+  std::fputs(app::describeWall(measured).c_str(), stdout);
+}
+
 int check(const CommandLine& cl) {
   const auto cfg = slamsph::app::loadCase(cl.case_path, cl.overrides);
   std::fputs(slamsph::app::resolvedCaseToml(cfg).c_str(), stdout);
+  printCost(cl, cfg);
   slamsph::app::Simulation sim(cfg);
   const double dt = sim.firstTimeStep();
   std::printf("\n# check: %zu fluid particles, %zu ghosts\n", sim.fluid().particles().fluidCount(),
               sim.fluid().particles().ghostCount());
-  std::printf("# check: first time step %.6g s, about %ld steps to t = %g s\n", dt,
-              sim.estimatedSteps(), cfg.time.end_s);
+  std::printf("# check: first time step %.6g s (the fluid at rest)\n", dt);
   if (sim.skippedTime() > 0.0) {
     std::printf("# check: ballistic start skips the first %.6g s (free fall to the water)\n",
                 sim.skippedTime());
@@ -187,6 +220,7 @@ int run(const CommandLine& cl) {
     throw UsageError("--resume " + cl.resume_dir + ": no case.toml there (not a run folder?)");
   }
   auto cfg = slamsph::app::loadCase(cl.case_path, cl.overrides);
+  slamsph::app::refuseIfTooLarge(cfg, slamsph::app::estimateCost(cfg, threadsFor(cl, cfg)));
   slamsph::app::RunOptions opt;
   opt.out_dir = resume               ? cl.resume_dir
                 : cl.out_dir.empty() ? (std::filesystem::path("out") / cfg.name).string()
@@ -197,6 +231,9 @@ int run(const CommandLine& cl) {
   if (resume && !std::filesystem::exists(std::filesystem::path(opt.out_dir) / "checkpoint.h5")) {
     throw UsageError("--resume " + opt.out_dir + ": no checkpoint.h5 to continue from");
   }
+  // Held until the run ends: no second process writes into the folder meanwhile.
+  const slamsph::app::FolderLock lock =
+      slamsph::app::prepareRunFolder({opt.out_dir, resume, cl.overwrite});
   slamsph::app::Simulation sim(std::move(cfg));
   const auto outcome = sim.run(opt);
   if (outcome == slamsph::app::RunOutcome::Failed) {
@@ -253,6 +290,9 @@ int main(int argc, char** argv) {
     }
     throw UsageError("unknown command '" + cl.command + "'");
   } catch (const CaseError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const slamsph::app::RunFolderError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   } catch (const UsageError& e) {
