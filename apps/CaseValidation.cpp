@@ -189,15 +189,21 @@ void checkInHalfDisc(const BodyConfig& body, const std::vector<Vec2>& world,
   }
 }
 
-/// The hull placed as the scene will place it must start clear of the tank walls, on the side
-/// of the fluid (or above the tank).
-void checkInTank(const BodyConfig& body, const bodies::HullPolygon& hull, const TableReader& reader,
-                 const TankConfig& tank) {
+/// The vertices of `hull` placed as the scene will place the body at t = 0.
+std::vector<Vec2> worldVertices(const BodyConfig& body, const bodies::HullPolygon& hull) {
   const bodies::Pose2 pose{body.x_m, body.y_m, body.heel_deg * kDeg};
   std::vector<Vec2> world;
   world.reserve(hull.size());
   for (const Vec2& v : hull.vertices())
     world.push_back(pose.toWorld(v));
+  return world;
+}
+
+/// The hull placed as the scene will place it must start clear of the tank walls, on the side
+/// of the fluid (or above the tank).
+void checkInTank(const BodyConfig& body, const bodies::HullPolygon& hull, const TableReader& reader,
+                 const TankConfig& tank) {
+  const std::vector<Vec2> world = worldVertices(body, hull);
   switch (tank.shape) {
     case TankShape::Rectangle:
       checkInRectangle(body, world, reader, tank);
@@ -207,6 +213,56 @@ void checkInTank(const BodyConfig& body, const bodies::HullPolygon& hull, const 
       break;
     case TankShape::None:
       break;
+  }
+}
+
+// ---- bodies among themselves -------------------------------------------------------------------
+
+/// True when point `p` lies inside or on the closed polygon `poly` (even-odd rule).
+bool insidePolygon(const std::vector<Vec2>& poly, const Vec2& p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Vec2& a = poly[i];
+    const Vec2& b = poly[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+/// True when the closed polygons `a` and `b` share a point: edges that touch, or one inside the
+/// other.
+bool polygonsOverlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      if (segmentsTouch(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) return true;
+    }
+  }
+  return insidePolygon(a, b.front()) || insidePolygon(b, a.front());
+}
+
+/// Hulls that overlap or touch at t = 0 are an error (the fluid between them has no room, and
+/// the solver has no contact model) unless run.allow_overlapping_bodies says it is intended.
+void checkBodiesApart(const CaseConfig& config, const std::vector<bodies::HullPolygon>& hulls,
+                      const std::vector<TableReader>& body_readers) {
+  if (config.run.allow_overlapping_bodies) return;
+  std::vector<std::vector<Vec2>> world;
+  for (std::size_t i = 0; i < hulls.size(); ++i)
+    world.push_back(worldVertices(config.bodies[i], hulls[i]));
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (!polygonsOverlap(world[i], world[j])) continue;
+      const BodyConfig& a = config.bodies[j];
+      const BodyConfig& b = config.bodies[i];
+      body_readers[i].fail(
+          "x_m", "body " + tomlQuoted(b.name) + " (body[" + std::to_string(i) + "]) at x_m = " +
+                     shortNumber(b.x_m) + ", y_m = " + shortNumber(b.y_m) + " overlaps body " +
+                     tomlQuoted(a.name) + " (body[" + std::to_string(j) + "]) at x_m = " +
+                     shortNumber(a.x_m) + ", y_m = " + shortNumber(a.y_m) +
+                     " at t = 0: move one of them, or set run.allow_overlapping_bodies = true "
+                     "if contact is intended");
+    }
   }
 }
 
@@ -249,6 +305,7 @@ void validateCaseGeometry(const CaseConfig& config, std::vector<TableReader>& bo
     checkVelocityCsv(body, body_readers[i]);
     checkInTank(body, hulls.back(), body_readers[i], config.tank);
   }
+  checkBodiesApart(config, hulls, body_readers);
   for (std::size_t i = 0; i < config.sensors.size(); ++i) {
     const SensorConfig& sensor = config.sensors[i];
     const auto body = std::find_if(config.bodies.begin(), config.bodies.end(),
