@@ -1,6 +1,8 @@
 /// @file CaseOverrides.cpp
 #include "apps/CaseOverrides.hpp"
 
+#include <exception>
+#include <stdexcept>
 #include <string_view>
 #include <utility>
 
@@ -49,23 +51,98 @@ toml::table parseValue(std::string_view text) {
   return as_string;
 }
 
-/// The table at `parts[0..n-2]` below `root`, created where missing.
-toml::table& parentTable(toml::table& root, const std::vector<std::string>& parts,
-                         const std::string& key) {
-  toml::table* table = &root;
-  std::string path;
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    path += (path.empty() ? "" : ".") + parts[i];
-    toml::node* node = table->get(parts[i]);
-    if (!node) node = table->insert(parts[i], toml::table{}).first->second.as_table();
-    if (node->is_array()) {
-      failOverride(
-          key, "arrays of tables ([[" + path + "]]) can't be set with --set; edit the case file");
-    }
-    if (!node->is_table()) failOverride(key, "'" + path + "' is not a table");
-    table = node->as_table();
+/// The name the loader gives element `index` of the array of tables `array` when it has no
+/// `name` key (CaseLoader: `body`, `body2`, ...; `P1`, `P2`, ...), or "" for arrays whose
+/// elements have no names.
+std::string defaultName(const std::string& array, std::size_t index) {
+  if (array == "body") return index == 0 ? "body" : "body" + std::to_string(index + 1);
+  if (array == "sensor") return "P" + std::to_string(index + 1);
+  return "";
+}
+
+/// The index of the element of `array` (the array of tables at dotted path `path`) that
+/// `selector` names: by its `name` (or default name), or as `[N]`.
+std::size_t selectElement(const toml::array& array, const std::string& path,
+                          const std::string& selector, const std::string& key) {
+  std::string names;
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    const toml::table* element = array.get(i)->as_table();
+    const std::string name = element->contains("name")
+                                 ? element->get("name")->value_or(std::string())
+                                 : defaultName(path, i);
+    if (!name.empty() && name == selector) return i;
+    names += (names.empty() ? "\"" : ", \"") + name + "\"";
   }
-  return *table;
+  failOverride(key, "no [[" + path + "]] named \"" + selector + "\" (names: " +
+                        (names.empty() ? std::string("none") : names) + ")");
+}
+
+/// `part` as `NAME[N]`: NAME, and N in `index` (npos when `part` has no index).
+std::string splitIndex(const std::string& part, std::size_t& index, const std::string& key) {
+  index = std::string::npos;
+  const auto open = part.find('[');
+  if (open == std::string::npos) return part;
+  std::size_t used = 0;
+  try {
+    if (part.back() != ']') throw std::invalid_argument(part);
+    const std::string digits = part.substr(open + 1, part.size() - open - 2);
+    index = std::stoul(digits, &used);
+    if (used != digits.size() || digits.empty()) throw std::invalid_argument(part);
+  } catch (const std::exception&) {
+    failOverride(key, "malformed index in '" + part + "' (expected NAME[N])");
+  }
+  return part.substr(0, open);
+}
+
+/// Where an override has reached in the case: a table and its dotted path as the loader names
+/// it (`body[1].hull` for `body.wedge.hull`).
+struct Place {
+  toml::table* table;
+  std::string path;
+};
+
+/// One step down from `at` by `part`: into a table (created when missing), or into the element
+/// of an array of tables that the next part names (consumed: `i` advances).
+Place descend(Place at, const std::vector<std::string>& parts, std::size_t& i,
+              const std::string& key) {
+  std::size_t index = 0;
+  const std::string name = splitIndex(parts[i], index, key);
+  const std::string path = at.path.empty() ? name : at.path + "." + name;
+  toml::node* node = at.table->get(name);
+  if (!node && index == std::string::npos) {
+    node = at.table->insert(name, toml::table{}).first->second.as_table();
+  }
+  if (node && node->is_array() && node->as_array()->is_array_of_tables()) {
+    toml::array& array = *node->as_array();
+    if (index == std::string::npos) {
+      if (defaultName(path, 0).empty()) {
+        failOverride(key, "the [[" + path + "]] tables have no names: give the index, --set " +
+                              path + "[N].KEY=VALUE");
+      }
+      if (i + 2 >= parts.size()) {
+        failOverride(key, "give the element of [[" + path + "]] and a key: " + path +
+                              ".NAME.KEY=VALUE");
+      }
+      index = selectElement(array, path, parts[++i], key);
+    }
+    if (index >= array.size()) {
+      failOverride(key, "[[" + path + "]] has " + std::to_string(array.size()) + " element(s)");
+    }
+    return {array.get(index)->as_table(), path + "[" + std::to_string(index) + "]"};
+  }
+  if (!node || index != std::string::npos) failOverride(key, "'" + path + "' is not an array of tables");
+  if (!node->is_table()) failOverride(key, "'" + path + "' is not a table");
+  return {node->as_table(), path};
+}
+
+/// The table that holds the last part of `parts` (tables created where missing), and the
+/// dotted key of the override as the loader names it.
+Place parentTable(toml::table& root, const std::vector<std::string>& parts,
+                  const std::string& key) {
+  Place at{&root, ""};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i)
+    at = descend(at, parts, i, key);
+  return at;
 }
 
 /// Applies one `key=value` override; returns the dotted key.
@@ -75,13 +152,10 @@ std::string applyOverride(toml::table& root, const std::string& text) {
   const std::string key(trimmed(std::string_view(text).substr(0, equals)));
   const std::vector<std::string> parts = splitKey(key, text);
   toml::table value = parseValue(trimmed(std::string_view(text).substr(equals + 1)));
-  toml::table& parent = parentTable(root, parts, key);
+  const Place parent = parentTable(root, parts, key);
   value.get("v")->visit(
-      [&](auto& node) { parent.insert_or_assign(parts.back(), std::move(node)); });
-  std::string dotted;
-  for (const auto& part : parts)
-    dotted += (dotted.empty() ? "" : ".") + part;
-  return dotted;
+      [&](auto& node) { parent.table->insert_or_assign(parts.back(), std::move(node)); });
+  return parent.path.empty() ? parts.back() : parent.path + "." + parts.back();
 }
 
 }  // namespace

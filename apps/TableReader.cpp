@@ -235,10 +235,18 @@ TableReader TableReader::table(std::string_view key) {
 std::vector<TableReader> TableReader::tableArray(std::string_view key) {
   const toml::node* node = lookUp(key);
   const std::string path = keyPath(key);
-  if (sources_->isOverridden(path) || sources_->hasOverrideBelow(path)) {
+  // `--set` reaches an element of an array of tables by its index (`body[1].x_m`, which the
+  // overrides make of `body.NAME.x_m`), never the array as a whole.
+  const bool whole = std::any_of(
+      sources_->overridden.begin(), sources_->overridden.end(), [&](const std::string& set) {
+        return set == path || (set.starts_with(path) && set[path.size()] == '.');
+      });
+  if (whole) {
     throw CaseError(
         {std::string(kOverrideFile), 0, path,
-         "arrays of tables ([[" + path + "]]) can't be set with --set; edit the case file"});
+         "arrays of tables ([[" + path + "]]) can't be set with --set as a whole; set a key of "
+         "one element: --set " + path + "[N].KEY=VALUE, or " + path +
+             ".NAME.KEY=VALUE for a named [[body]] or [[sensor]]"});
   }
   std::vector<TableReader> readers;
   if (!node) return readers;

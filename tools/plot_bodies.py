@@ -48,7 +48,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import wagner  # noqa: E402
 
 from run_outputs import (  # noqa: E402
-    EXIT_USAGE, FACE_TOL_M, GEOM_TOL_M, REFERENCE_DIR, SIMILARITY_CSV, ZHAO_FORCE_CSV,
+    EXIT_USAGE, FACE_TOL_M, GEOM_TOL_M, REFERENCE_DIR, SIMILARITY_CSV, SIMILARITY_WEDGES_CSV,
+    ZHAO_FORCE_CSV,
     ZHAO_MASS_KG_PER_M, ZHAO_SECTION_M, ZHAO_VELOCITY_CSV, BodyTrack, InputError, body_config,
     body_series, contact_time, hull_vertices, read_case, read_table, smooth, still_water_level)
 
@@ -65,7 +66,22 @@ def error_stats(t, f, t_ref, f_ref, window):
             "rel_error_of_mean": float(f[m].mean() / ref[m].mean() - 1.0)}
 
 
-def load_references(kind, rho, v0, t_end):
+def similarity_cv(deadrise_deg):
+    """Cv of the similarity solution at `deadrise_deg`: the 30 deg table's value at 30 deg, else
+    log-linear between the rows of similarity_wedges.csv (10-45 deg; None outside)."""
+    if abs(deadrise_deg - 30.0) < 1e-9:
+        header, d = read_table(REFERENCE_DIR / SIMILARITY_CSV)
+        return float(d[0, header.index("Cv")])
+    header, d = read_table(REFERENCE_DIR / SIMILARITY_WEDGES_CSV)
+    beta, cv = d[:, header.index("beta_deg")], d[:, header.index("Cv")]
+    keep = np.isfinite(cv)
+    beta, cv = beta[keep], cv[keep]
+    if not beta.min() <= deadrise_deg <= beta.max():
+        return None
+    return float(np.exp(np.interp(deadrise_deg, beta, np.log(cv))))
+
+
+def load_references(kind, rho, v0, t_end, deadrise_deg=30.0):
     """{label: (t, F [N/m])} force references and the Wagner velocity history for `kind`."""
     refs, history, cv = {}, None, None
     if kind == "zhao":
@@ -75,10 +91,10 @@ def load_references(kind, rho, v0, t_end):
             refs[label] = (d[:, 0], d[:, header.index(column)] / ZHAO_SECTION_M)
         history = wagner.VelocityHistory.from_csv(REFERENCE_DIR / ZHAO_VELOCITY_CSV)
     elif kind == "similarity":
-        header, d = read_table(REFERENCE_DIR / SIMILARITY_CSV)
-        cv = float(d[0, header.index("Cv")])
-        t = np.array([0.0, max(t_end, 1e-6)])
-        refs[f"similarity {cv:g} rho V^3 t"] = (t, cv * rho * v0**3 * t)
+        cv = similarity_cv(deadrise_deg)
+        if cv is not None:
+            t = np.array([0.0, max(t_end, 1e-6)])
+            refs[f"similarity {cv:.4g} rho V^3 t"] = (t, cv * rho * v0**3 * t)
         history = wagner.VelocityHistory.constant(v0)
     return refs, history, cv
 
@@ -268,7 +284,8 @@ def plot_profile(ctx, path, plt, written):
         ax.axvline(h, color="0.6", ls="--", lw=0.8, label="still-water level (h)")
         ax.axvline(c * math.tan(ctx["beta"]), color="0.6", ls=":", lw=0.8,
                    label="Wagner spray root")
-        if ctx["cv"] is not None:  # similarity reference: mark its peak
+        if ctx["cv"] is not None and abs(math.degrees(ctx["beta"]) - 30.0) < 1e-6:
+            # similarity reference of the 30 deg wedge: mark its peak
             ax.plot([(1.0 + 0.4243) * v * t], [6.927 * 0.5 * ctx["rho"] * v * v / 1e3], "k*", ms=9,
                     label="similarity peak")
         if peak is not None:
@@ -357,7 +374,7 @@ def build_context(args):
     v0 = args.V if args.V is not None else float(-np.interp(t0, series["t"], series["vy"]))
     rho = case["fluid"]["rho0_kgm3"]
     g = case["physics"]["gravity_ms2"] if case["physics"].get("gravity", True) else 0.0
-    refs, history, cv = load_references(args.reference, rho, v0, float(t.max()))
+    refs, history, cv = load_references(args.reference, rho, v0, float(t.max()), deadrise)
     if args.reference == "none":
         keep = t > 0.0
         history = wagner.VelocityHistory(np.concatenate(([0.0], t[keep])),

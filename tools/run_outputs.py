@@ -21,6 +21,7 @@ REFERENCE_DIR = Path(__file__).resolve().parent.parent / "docs" / "validation" /
 ZHAO_FORCE_CSV = "zhao1996_wedge30_force_fig15a.csv"
 ZHAO_VELOCITY_CSV = "zhao1996_wedge30_velocity_fig15b.csv"
 SIMILARITY_CSV = "similarity_wedge30.csv"
+SIMILARITY_WEDGES_CSV = "similarity_wedges.csv"  # Cv, Cp_max, eta_max for 7.5-45 deg
 ZHAO_SECTION_M = 0.2  # length of Zhao et al.'s force-measuring section
 ZHAO_MASS_KG_PER_M = 241.0  # drop-rig mass over the 1 m model length
 GEOM_TOL_M = 1e-9
