@@ -98,9 +98,10 @@ std::vector<T> readDataset(const std::string& path, const std::string& group,
   return values;
 }
 
-/// Number of entries of the one-dimensional dataset `group/x`.
-std::size_t readCount(hid_t file, const std::string& path, const std::string& group) {
-  const std::string full = datasetPath(group, "x");
+/// Number of entries of the one-dimensional dataset `group/name`.
+std::size_t readCount(hid_t file, const std::string& path, const std::string& group,
+                      const char* name = "x") {
+  const std::string full = datasetPath(group, name);
   const std::string what = "cannot read " + path + ":" + full;
   Handle dset = checked(H5Dopen2(file, full.c_str(), H5P_DEFAULT), H5Dclose, what);
   Handle space = checked(H5Dget_space(dset.get()), H5Sclose, what);
@@ -149,13 +150,50 @@ void appendDataItem(std::string& out, std::size_t n, const std::string& group, c
          "</DataItem>\n";
 }
 
+/// The datasets every snapshot has, in the order they are written.
+constexpr const char* kDatasetNames[] = {"x", "y", "vx", "vy", "rho", "p", "h", "mass", "id"};
+
+/// What makes group `group` of the open file `file` (at `path`) an incomplete snapshot, as a
+/// writer cut short (killed, disk full) leaves it: "" when it has its time_s attribute and all
+/// nine datasets, of one length; else what is missing ("no dataset 'rho'").
+std::string snapshotDefect(hid_t file, const std::string& path, const std::string& group) {
+  if (H5Aexists_by_name(file, group.c_str(), "time_s", H5P_DEFAULT) <= 0) {
+    return "no attribute time_s";
+  }
+  std::size_t n = 0;
+  for (const char* name : kDatasetNames) {
+    if (H5Lexists(file, datasetPath(group, name).c_str(), H5P_DEFAULT) <= 0) {
+      return std::string("no dataset '") + name + "'";
+    }
+    std::size_t count = 0;
+    try {
+      count = readCount(file, path, group, name);
+    } catch (const std::exception&) {
+      return std::string("dataset '") + name + "' unreadable";
+    }
+    if (name != kDatasetNames[0] && count != n) return "datasets of different lengths";
+    n = count;
+  }
+  return "";
+}
+
 }  // namespace
 
 FieldWriter::FieldWriter(const std::string& directory, Mode mode)
     : h5_path_(directory + "/fields.h5"), xdmf_path_(directory + "/fields.xdmf") {
   ScopedErrorSilence silence;
   if (mode == Mode::Append && std::filesystem::exists(h5_path_)) {
-    readEntries();
+    try {
+      readEntries();
+    } catch (const std::exception& error) {
+      // Cut short beyond repair (its metadata broken): kept aside, and a new file started.
+      const std::string aside = h5_path_ + ".broken";
+      std::filesystem::rename(h5_path_, aside);
+      createFile(h5_path_);
+      entries_.clear();
+      recovery_note_ = h5_path_ + " could not be read (" + error.what() + "): moved to " + aside +
+                       "; the snapshots start anew";
+    }
   } else {
     createFile(h5_path_);  // the returned handle closes the new, empty file at once
   }
@@ -163,9 +201,30 @@ FieldWriter::FieldWriter(const std::string& directory, Mode mode)
 }
 
 void FieldWriter::readEntries() {
-  Handle file = openFile(h5_path_, false);
   entries_.clear();
+  const std::vector<std::string> broken = readCompleteEntries();
+  if (broken.empty()) return;
+  // A writer cut short (killed, disk full) leaves its last snapshot incomplete: unlinked, so
+  // that the numbering goes on after the last complete one.
+  Handle writable = openFile(h5_path_, true);
+  for (const std::string& name : broken) {
+    checkStatus(H5Ldelete(writable.get(), name.c_str(), H5P_DEFAULT),
+                "cannot unlink " + h5_path_ + ":/" + name);
+  }
+  checkStatus(H5Fflush(writable.get(), H5F_SCOPE_GLOBAL), "cannot flush " + h5_path_);
+}
+
+std::vector<std::string> FieldWriter::readCompleteEntries() {
+  Handle file = openFile(h5_path_, false);
+  std::vector<std::string> broken;
+  std::string defects;
   for (const std::string& name : listSnapshotsOf(file.get(), h5_path_)) {
+    const std::string defect = snapshotDefect(file.get(), h5_path_, name);
+    if (!defect.empty()) {
+      broken.push_back(name);
+      defects += (defects.empty() ? "" : ", ") + name + " (" + defect + ")";
+      continue;
+    }
     Entry entry;
     entry.group = name;
     entry.time_s = readTime(file.get(), h5_path_, name);
@@ -173,6 +232,13 @@ void FieldWriter::readEntries() {
     entry.index = static_cast<std::size_t>(snapshotIndex(name));
     entries_.push_back(entry);
   }
+  if (broken.empty()) return broken;
+  recovery_note_ = h5_path_ + ": incomplete snapshot(s) removed: " + defects + "; the last " +
+                   "complete one is " +
+                   (entries_.empty() ? std::string("none")
+                                     : entries_.back().group + " at t = " +
+                                           exactText(entries_.back().time_s) + " s");
+  return broken;
 }
 
 void FieldWriter::write(double time_s, const FieldView& v) {

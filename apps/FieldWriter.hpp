@@ -45,8 +45,12 @@ class FieldWriter {
   };
 
   /// Opens the output of `directory` (which must exist). Truncate creates an empty fields.h5;
-  /// Append reads the snapshots already in fields.h5 (creating it when absent). Either way
-  /// fields.xdmf is rewritten to match. Throws std::runtime_error naming the path on failure.
+  /// Append reads the snapshots already in fields.h5 (creating it when absent). A snapshot that
+  /// a writer cut short left incomplete (no time_s, a dataset missing, or datasets of different
+  /// lengths) is removed, and a file that cannot
+  /// be read at all is moved to fields.h5.broken and started anew; recoveryNote() says which.
+  /// Either way fields.xdmf is rewritten to match. Throws std::runtime_error naming the path on
+  /// failure.
   explicit FieldWriter(const std::string& directory, Mode mode = Mode::Truncate);
 
   /// Writes group `/snap_NNNNNN` with the arrays of `v` and attribute time_s = `time_s` [s],
@@ -58,6 +62,8 @@ class FieldWriter {
   /// last snapshot kept. HDF5 does not reclaim the space of unlinked data.
   void dropSnapshotsAfter(double time_s);
 
+  /// What Append found broken and did about it ("" when nothing).
+  const std::string& recoveryNote() const { return recovery_note_; }
   /// Number of snapshots in the file.
   std::size_t snapshotCount() const { return entries_.size(); }
   /// Path of fields.h5.
@@ -75,11 +81,14 @@ class FieldWriter {
   };
 
   void readEntries();
+  /// Reads the complete snapshots into entries_; returns the names of the incomplete ones.
+  std::vector<std::string> readCompleteEntries();
   void writeXdmf() const;
 
   std::string h5_path_;
   std::string xdmf_path_;
   std::vector<Entry> entries_;
+  std::string recovery_note_;
 };
 
 /// Names of the snapshot groups of `h5_path` (without '/'), in snapshot order.

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -112,6 +113,45 @@ double Simulation::skippedTime() const {
 }
 
 RunOutcome Simulation::run(const RunOptions& opt) {
+  report_.reset();
+  last_checkpoint_t_ = -1.0;
+  output_failed_ = false;
+  try {
+    return runLoop(opt);
+  } catch (const std::exception& error) {
+    if (!report_) throw;  // before the run began: nothing of it to keep
+    // An output could not be written (disk full, quota, file-size limit, I/O error). A
+    // checkpoint is written to checkpoint.h5.tmp and renamed, so the last one stays whole.
+    const std::filesystem::path out(opt.out_dir);
+    std::error_code ignored;
+    std::filesystem::remove(out / "checkpoint.h5.tmp", ignored);
+    std::ostringstream msg;
+    msg << "writing the outputs failed at step " << report_->figures().steps << ", t = "
+        << report_->figures().simulated_time_s << " s: " << error.what() << "; ";
+    if (last_checkpoint_t_ >= 0.0) {
+      msg << "the last checkpoint (t = " << last_checkpoint_t_ << " s) in "
+          << (out / "checkpoint.h5").string()
+          << " is whole: make room, then continue with slamsph run --resume " << opt.out_dir;
+    } else {
+      msg << "no checkpoint was written before";
+    }
+    output_failed_ = true;
+    report_->figures().status = RunStatus::Failed;
+    report_->figures().message = msg.str();
+    try {
+      report_->write();
+    } catch (const std::exception&) {
+      // run.json cannot be written either (the disk is full): the message goes to stderr only
+    }
+    return RunOutcome::Failed;
+  }
+}
+
+std::string Simulation::message() const {
+  return report_ ? report_->figures().message : "";
+}
+
+RunOutcome Simulation::runLoop(const RunOptions& opt) {
   namespace fs = std::filesystem;
   const int threads = opt.threads > 0 ? opt.threads : cfg_.run.threads;
   if (threads > 0) omp_set_num_threads(threads);
@@ -137,7 +177,8 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     fs::remove(out / "last_good.h5");
   }
 
-  RunReport report((out / "run.json").string());
+  report_ = std::make_unique<RunReport>((out / "run.json").string());
+  RunReport& report = *report_;
   RunFigures& fig = report.figures();
   fig.status = RunStatus::Running;
   fig.case_name = cfg_.name;
@@ -152,6 +193,7 @@ RunOutcome Simulation::run(const RunOptions& opt) {
   const auto mode = opt.resume ? CsvWriter::Mode::Append : CsvWriter::Mode::Truncate;
   FieldWriter fields(opt.out_dir,
                      opt.resume ? FieldWriter::Mode::Append : FieldWriter::Mode::Truncate);
+  if (!fields.recoveryNote().empty()) std::fprintf(stderr, "note: %s\n", fields.recoveryNote().c_str());
   BodyOutputs body_out(cfg_, opt.out_dir, system_->bodies(), mode);
   CsvWriter energy_csv((out / "energy.csv").string(),
                        {"t", "kinetic_J", "potential_J", "compressive_J", "total_J", "mass_kg"},
@@ -233,6 +275,7 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     writeCheckpoint(checkpoint_path,
                     CheckpointView{case_toml, clk, fluid_.restartView(), bodyStates()});
     last_checkpoint_wall = clk.wall_s;
+    last_checkpoint_t_ = clk.t;
   };
   auto finish = [&](RunStatus status, const std::string& message) {
     fill(wallNow());

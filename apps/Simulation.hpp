@@ -10,6 +10,7 @@
 #include "apps/CaseConfig.hpp"
 #include "apps/Checkpoint.hpp"
 #include "apps/FieldWriter.hpp"
+#include "apps/RunReport.hpp"
 #include "coupling/CoupledSystem.hpp"
 #include "fluid/FluidSolver.hpp"
 #include "fluid/HealthCheck.hpp"
@@ -38,8 +39,14 @@ class Simulation {
   explicit Simulation(CaseConfig cfg);
 
   /// Runs to the end time, writing every output into opt.out_dir; with opt.resume, continues
-  /// from the checkpoint in opt.out_dir (whose case must be this one) bit-identically.
+  /// from the checkpoint in opt.out_dir (whose case must be this one) bit-identically. An
+  /// output that cannot be written once the run has begun (disk full) fails the run, with the
+  /// file and the last checkpoint in message().
   RunOutcome run(const RunOptions& opt);
+  /// Why the last run() ended as it did (run.json's message; "" before a run).
+  std::string message() const;
+  /// True when the last run() failed because an output could not be written.
+  bool outputFailed() const { return output_failed_; }
   /// The signal that interrupted the last run() (SIGINT or SIGTERM), or 0.
   int interruptSignal() const { return interrupt_signal_; }
 
@@ -61,6 +68,7 @@ class Simulation {
   /// Fraction of the particles whose speed sets the bulk Mach number (the rest: jets, spray).
   static constexpr double kBulkFraction = 0.9;
 
+  RunOutcome runLoop(const RunOptions& opt);
   double nextTimeStep(double t, double next_output);
   /// The defect of the state after a step ("" when sound); counts steps above the Mach limit.
   std::string diagnose(RunClock& clk, const fluid::HealthLimits& limits) const;
@@ -76,6 +84,9 @@ class Simulation {
   fluid::FluidSolver fluid_;
   std::unique_ptr<coupling::CoupledSystem> system_;  // refers to fluid_
   int interrupt_signal_ = 0;
+  std::unique_ptr<RunReport> report_;  // run.json of the run under way
+  double last_checkpoint_t_ = -1.0;    // simulated time of the last checkpoint written (-1: none)
+  bool output_failed_ = false;         // the last run() stopped on an output it could not write
   mutable std::vector<double> speed_scratch_;  // bulkSpeed() work space
 };
 

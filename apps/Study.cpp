@@ -19,7 +19,9 @@
 #include <thread>
 
 #include "apps/AtomicFile.hpp"
+#include "apps/RunFolder.hpp"
 #include "apps/SignalGuard.hpp"
+#include "apps/StudyClaims.hpp"
 #include "apps/StudyJson.hpp"
 #include "apps/TextUtil.hpp"
 
@@ -30,6 +32,8 @@ namespace fs = std::filesystem;
 
 /// How often the loop looks at its children and at the stop flag.
 constexpr auto kPollInterval = std::chrono::milliseconds(20);
+/// How often the loop looks again at the run folders another process holds.
+constexpr auto kWaitInterval = std::chrono::milliseconds(200);
 /// Longest piece of a run's log quoted in a progress line.
 constexpr std::size_t kMaxQuoted = 300;
 
@@ -91,19 +95,24 @@ std::string seconds(std::chrono::steady_clock::duration elapsed) {
 /// Starts `args` as a child in its own process group (so that a terminal's Ctrl-C reaches only
 /// the study, which forwards it once), stdout and stderr to `log`, stdin from /dev/null; the
 /// child gets SIGTERM when the study dies. `program` is the file to execute; empty: args[0]
-/// looked up in PATH.
+/// looked up in PATH. `lock_fd` (when >= 0) is the run folder's lock, which the child inherits
+/// and is told of by kInheritedLockEnv.
 pid_t spawnChild(const std::string& program, const std::vector<std::string>& args,
-                 const std::string& log, bool append) {
+                 const std::string& log, bool append, int lock_fd = -1) {
   std::vector<char*> argv;
   for (const std::string& arg : args)
     argv.push_back(const_cast<char*>(arg.c_str()));
   argv.push_back(nullptr);
   const int log_flags = O_WRONLY | O_CREAT | O_CLOEXEC | (append ? O_APPEND : O_TRUNC);
   const pid_t parent = ::getpid();
+  // The study is single-threaded: the variable is set for this one fork only.
+  if (lock_fd >= 0) ::setenv(kInheritedLockEnv, std::to_string(lock_fd).c_str(), 1);
   const pid_t pid = ::fork();
+  if (lock_fd >= 0 && pid != 0) ::unsetenv(kInheritedLockEnv);
   if (pid < 0) throw std::runtime_error(std::string("cannot fork: ") + std::strerror(errno));
   if (pid == 0) {
     // Only async-signal-safe calls from here to exec.
+    if (lock_fd >= 0) ::fcntl(lock_fd, F_SETFD, 0);  // the lock survives exec
     ::setpgid(0, 0);
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(128 + SIGTERM);
@@ -163,7 +172,10 @@ const char* actionName(RunAction action) {
 }  // namespace
 
 Study::Study(StudySpec spec, StudyOptions options)
-    : spec_(std::move(spec)), options_(options), rows_(spec_.variants.size()) {
+    : spec_(std::move(spec)),
+      options_(options),
+      rows_(spec_.variants.size()),
+      mine_(spec_.variants.size(), false) {
   jobs_ = options_.jobs > 0 ? options_.jobs : spec_.jobs;
   threads_ = options_.threads > 0 ? options_.threads : std::max(1, availableCores() / jobs_);
   for (const StudyVariant& variant : spec_.variants)
@@ -230,7 +242,13 @@ void Study::progress(const std::string& line) const {
 }
 
 void Study::writeCsv() const {
-  writeFileAtomically(csvPath(), studyCsv(spec_, rows_));
+  withFileLock(csvPath(), [&]() {
+    // Rows of variants that another invocation may be running: as their folders say now.
+    std::vector<StudyRow> rows = rows_;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (!mine_[i]) rows[i] = rowFromFolder(runDir(i));
+    writeFileAtomically(csvPath(), studyCsv(spec_, rows));
+  });
 }
 
 Study::Job Study::startRun(std::size_t variant) {
@@ -254,7 +272,9 @@ Study::Job Study::startRun(std::size_t variant) {
   Job job;
   job.variant = variant;
   job.started = Clock::now();
-  job.pid = spawnChild("/proc/self/exe", args, (fs::path(dir) / "run.log").string(), true);
+  job.pid = spawnChild("/proc/self/exe", args, (fs::path(dir) / "run.log").string(), true,
+                       claims_.fd(variant));
+  mine_[variant] = true;
   rows_[variant].status = "running";
   writeCsv();
   progress(std::string(resume ? "resumed   " : "started   ") + label(variant));
@@ -318,7 +338,9 @@ bool Study::advance(Job& job, int exit_code, bool stopping) {
 
 void Study::finish(const Job& job) {
   rows_[job.variant].status = job.status;
+  mine_[job.variant] = true;
   writeCsv();
+  claims_.release(job.variant);
   if (job.skipped) return;
   const auto& run = rows_[job.variant].run;
   if (job.status == "completed") {
@@ -342,6 +364,92 @@ void Study::finish(const Job& job) {
   }
 }
 
+void Study::recordSkipped(std::size_t variant, const std::string& why) {
+  ++skipped_;
+  mine_[variant] = true;
+  rows_[variant] = rowFromFolder(runDir(variant));
+  progress("skipped   " + label(variant) + " (" + why + ")");
+}
+
+std::vector<Study::Job> Study::initialQueue() {
+  std::vector<Job> queue;
+  for (std::size_t i = 0; i < spec_.variants.size(); ++i) {
+    Job job;
+    job.variant = i;
+    if (actions_[i] != RunAction::Skip) {
+      queue.push_back(job);
+      continue;
+    }
+    recordSkipped(i, "completed earlier");
+    const bool has_metrics = fs::exists(fs::path(runDir(i)) / "plots" / "metrics.json");
+    if (!spec_.metrics.empty() && !has_metrics) {
+      job.skipped = true;
+      job.status = "completed";
+      queue.push_back(job);
+    }
+  }
+  return queue;
+}
+
+bool Study::startJob(Job job, std::vector<Job>& active, std::vector<std::size_t>& waiting) {
+  const std::size_t v = job.variant;
+  if (!claims_.claim(v, runDir(v))) {
+    waiting.push_back(v);
+    progress("elsewhere " + label(v) + " (another process holds " + runDir(v) +
+             "/run.lock: waiting for it to finish)");
+    return false;
+  }
+  if (job.skipped) {
+    job.started = Clock::now();
+    startMetrics(job);
+    active.push_back(job);
+    return true;
+  }
+  // Planned again under the lock: another invocation may have run it meanwhile.
+  actions_[v] = planFolder(spec_.variants[v]);
+  if (actions_[v] == RunAction::Skip && spec_.metrics.empty()) {
+    recordSkipped(v, "completed by another invocation");
+    claims_.release(v);
+    writeCsv();
+    return false;
+  }
+  if (actions_[v] == RunAction::Skip) {
+    job.skipped = true;
+    job.status = "completed";
+    recordSkipped(v, "completed by another invocation");
+    return startJob(job, active, waiting);
+  }
+  active.push_back(startRun(v));
+  return true;
+}
+
+void Study::pollWaiting(std::vector<std::size_t>& waiting, std::vector<Job>& queue) {
+  for (auto it = waiting.begin(); it != waiting.end();) {
+    const std::size_t v = *it;
+    if (!claims_.claim(v, runDir(v))) {
+      ++it;
+      continue;
+    }
+    const StudyRow row = rowFromFolder(runDir(v));
+    if (row.status == "completed" || row.status == "failed") {
+      // The other invocation ran it to its end: its outcome is the row.
+      mine_[v] = true;
+      rows_[v] = row;
+      ++(row.status == "completed" ? skipped_ : failed_);
+      progress((row.status == "completed" ? "completed " : "failed    ") + label(v) +
+               " (by another invocation)");
+      claims_.release(v);
+      writeCsv();
+    } else {
+      // Its holder ended before the run did: run (or resume) it here, the lock kept.
+      Job job;
+      job.variant = v;
+      queue.push_back(job);
+    }
+    it = waiting.erase(it);
+  }
+}
+
 int Study::run() {
   const auto study_start = Clock::now();
   fs::create_directories(fs::path(spec_.out_dir) / "runs");
@@ -352,45 +460,31 @@ int Study::run() {
   progress("study " + spec_.name + ": " + std::to_string(spec_.variants.size()) + " variant(s), " +
            std::to_string(to_run) + " to run, " + std::to_string(jobs_) + " at a time, " +
            std::to_string(threads_) + " thread(s) each; table: " + csvPath());
-  std::vector<Job> queue;
-  for (std::size_t i = 0; i < spec_.variants.size(); ++i) {
-    Job job;
-    job.variant = i;
-    if (actions_[i] != RunAction::Skip) {
-      queue.push_back(job);
-      continue;
-    }
-    ++skipped_;
-    rows_[i].status = "completed";
-    rows_[i].run = jsonNumbers((fs::path(runDir(i)) / "run.json").string());
-    readMetrics(i);
-    progress("skipped   " + label(i) + " (completed earlier)");
-    const bool has_metrics = fs::exists(fs::path(runDir(i)) / "plots" / "metrics.json");
-    if (!spec_.metrics.empty() && !has_metrics) {
-      job.skipped = true;
-      job.status = "completed";
-      queue.push_back(job);
-    }
-  }
+  std::vector<Job> queue = initialQueue();
   writeCsv();
+  const int stop_signal = runQueue(queue);
+  writeCsv();
+  progress("study " + spec_.name + ": " + std::to_string(completed_ + skipped_) + " of " +
+           std::to_string(spec_.variants.size()) + " completed (" + std::to_string(skipped_) +
+           " skipped), " + std::to_string(failed_) + " failed, in " +
+           seconds(Clock::now() - study_start) + "; table: " + csvPath());
+  if (stop_signal != 0) return 128 + stop_signal;
+  return failed_ > 0 ? 3 : 0;
+}
 
+int Study::runQueue(std::vector<Job>& queue) {
   const SignalGuard guard;
   std::vector<Job> active;
+  std::vector<std::size_t> waiting;  // variants another process holds
   std::size_t next = 0;
   int stop_signal = 0;
   while (true) {
     while (stop_signal == 0 && active.size() < static_cast<std::size_t>(jobs_) &&
-           next < queue.size()) {
-      Job job = queue[next++];
-      if (job.skipped) {
-        job.started = Clock::now();
-        startMetrics(job);
-        active.push_back(job);
-      } else {
-        active.push_back(startRun(job.variant));
-      }
-    }
-    if (active.empty()) break;
+           next < queue.size())
+      startJob(queue[next++], active, waiting);
+    if (stop_signal == 0 && !waiting.empty()) pollWaiting(waiting, queue);
+    const bool more = stop_signal == 0 && (next < queue.size() || !waiting.empty());
+    if (active.empty() && !more) break;
     bool any_ended = false;
     for (auto job = active.begin(); job != active.end();) {
       int exit_code = 0;
@@ -410,15 +504,9 @@ int Study::run() {
       for (const Job& job : active)
         ::kill(job.pid, stop_signal);
     }
-    if (!any_ended) std::this_thread::sleep_for(kPollInterval);
+    if (!any_ended) std::this_thread::sleep_for(waiting.empty() ? kPollInterval : kWaitInterval);
   }
-  writeCsv();
-  progress("study " + spec_.name + ": " + std::to_string(completed_ + skipped_) + " of " +
-           std::to_string(spec_.variants.size()) + " completed (" + std::to_string(skipped_) +
-           " skipped), " + std::to_string(failed_) + " failed, in " +
-           seconds(Clock::now() - study_start) + "; table: " + csvPath());
-  if (stop_signal != 0) return 128 + stop_signal;
-  return failed_ > 0 ? 3 : 0;
+  return stop_signal;
 }
 
 }  // namespace slamsph::app

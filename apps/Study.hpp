@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/StudyClaims.hpp"
 #include "apps/StudyFile.hpp"
 #include "apps/StudyTable.hpp"
 
@@ -78,6 +79,17 @@ class Study {
   bool advance(Job& job, int exit_code, bool stopping);
   void finish(const Job& job);
   void readMetrics(std::size_t variant);
+  /// Counts `variant` as skipped, its row read from its folder; `why` for the progress line.
+  void recordSkipped(std::size_t variant, const std::string& why);
+  /// The runs to start, and the metrics of skipped runs that lack them, in grid order.
+  std::vector<Job> initialQueue();
+  /// Starts `job` when its folder can be claimed (else it waits); false when nothing started.
+  bool startJob(Job job, std::vector<Job>& active, std::vector<std::size_t>& waiting);
+  /// Takes over the waiting variants whose folders were let go: their outcome when they ran to
+  /// their end, else back into `queue`.
+  void pollWaiting(std::vector<std::size_t>& waiting, std::vector<Job>& queue);
+  /// The loop over `queue`; returns the signal that stopped it (0: none).
+  int runQueue(std::vector<Job>& queue);
   void progress(const std::string& line) const;
   std::string label(std::size_t variant) const;
 
@@ -87,6 +99,8 @@ class Study {
   int threads_ = 1;
   std::vector<RunAction> actions_;
   std::vector<StudyRow> rows_;
+  std::vector<bool> mine_;  // rows this invocation has run or recorded (others: from disk)
+  StudyClaims claims_;      // the run folders this invocation holds
   std::size_t failed_ = 0;
   std::size_t completed_ = 0;
   std::size_t skipped_ = 0;

@@ -3,7 +3,9 @@
 
 #include <omp.h>
 
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -237,7 +239,14 @@ int run(const CommandLine& cl) {
   slamsph::app::Simulation sim(std::move(cfg));
   const auto outcome = sim.run(opt);
   if (outcome == slamsph::app::RunOutcome::Failed) {
-    std::fprintf(stderr, "error: the run failed; see %s/run.json\n", opt.out_dir.c_str());
+    std::fprintf(stderr, "error: the run failed: %s\n(see %s/run.json)\n", sim.message().c_str(),
+                 opt.out_dir.c_str());
+    if (sim.outputFailed()) {
+      // HDF5 keeps a file whose writes failed in its list of open files and crashes when its
+      // exit handler closes it: leave without exit handlers (the kernel closes the files).
+      std::fflush(nullptr);
+      std::_Exit(3);
+    }
     return 3;
   }
   if (outcome == slamsph::app::RunOutcome::Interrupted) {
@@ -270,6 +279,9 @@ int main(int argc, char** argv) {
     std::fputs(kHelp, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
   }
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG, which the writers report, instead
+  // of the signal killing the run without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   if (!std::strcmp(argv[1], "--version")) {
     std::printf("slamsph %s\n", slamsph::app::versionString());
     return 0;

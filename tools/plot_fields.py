@@ -68,23 +68,47 @@ def fields_path(out_dir):
     return path
 
 
-def read_snapshot_list(path):
-    """Return [(group name, time_s)] of all /snap_NNNNNN groups of `path`, sorted by time."""
+SNAPSHOT_DATASETS = FIELD_NAMES  # every snapshot has them all
+
+
+def snapshot_defect(group):
+    """What makes an HDF5 group an incomplete snapshot, as a writer cut short (killed, disk
+    full) leaves it: None when it has time_s and all of SNAPSHOT_DATASETS, of one length."""
+    if "time_s" not in group.attrs:
+        return "no attribute time_s"
+    sizes = set()
+    for key in SNAPSHOT_DATASETS:
+        if key not in group:
+            return f"no dataset '{key}'"
+        sizes.add(group[key].shape)
+    return None if len(sizes) == 1 else "datasets of different lengths"
+
+
+def read_snapshot_list(path, warn=sys.stderr):
+    """Return [(group name, time_s)] of the complete /snap_NNNNNN groups of `path`, sorted by
+    time. Incomplete ones (a run cut short while writing) are left out, and `warn` is told which,
+    and which snapshot is the last complete one."""
     h5py = import_h5py()
-    snaps = []
+    snaps, broken = [], []
     try:
         with h5py.File(path, "r") as f:
             for name in f.keys():
                 if not SNAP_RE.match(name) or not isinstance(f[name], h5py.Group):
                     continue
-                if "time_s" not in f[name].attrs:
-                    raise FieldsFileError(f"{path}:/{name} has no attribute time_s")
+                defect = snapshot_defect(f[name])
+                if defect is not None:
+                    broken.append(f"{name} ({defect})")
+                    continue
                 snaps.append((name, float(f[name].attrs["time_s"])))
     except OSError as err:
-        raise FieldsFileError(f"cannot read {path}: {err}") from err
-    if not snaps:
-        raise FieldsFileError(f"{path} holds no /snap_NNNNNN groups")
+        raise FieldsFileError(f"cannot read {path} (cut short while being written?): {err}") from err
     snaps.sort(key=lambda s: (s[1], s[0]))
+    if broken and warn is not None:
+        last = f"{snaps[-1][0]} at t = {snaps[-1][1]:.6g} s" if snaps else "none"
+        print(f"warning: {path}: incomplete snapshot(s) left out: {', '.join(broken)}; "
+              f"the last complete one is {last}", file=warn)
+    if not snaps:
+        raise FieldsFileError(f"{path} holds no complete /snap_NNNNNN groups")
     return snaps
 
 

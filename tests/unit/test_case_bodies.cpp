@@ -104,7 +104,9 @@ TEST(CaseBodies, ValidCaseLoadsEverySensorValue) {
 
 TEST(CaseBodies, AbsentBodyKeysTakeTheStructDefaults) {
   const CaseConfig c =
-      parseCase(std::string(kMinimalCase) + kNoTank + "[[body]]\n[[body]]\n[[sensor]]\ns_m = 0.0\n",
+      parseCase(std::string(kMinimalCase) + kNoTank +
+                    // two bodies at the default place: they overlap, which is allowed here
+                    "[run]\nallow_overlapping_bodies = true\n[[body]]\n[[body]]\n[[sensor]]\ns_m = 0.0\n",
                 "minimal", {});
   ASSERT_EQ(c.bodies.size(), 2u);
   BodyConfig expected;  // the defaults of CaseConfig.hpp
