@@ -146,6 +146,11 @@ TEST(UserMistakes, OutputPathThatCannotBeAFolderIsBadInput) {
   const Outcome file = slamsph({"run", kDamBreak, "--out", (dir / "a_file").string()}, dir);
   EXPECT_EQ(file.exit_status, 2) << file.output;
   EXPECT_TRUE(contains(file.output, "is an existing file, not a folder")) << file.output;
+  // The command of the report: an existing file of the system.
+  const Outcome passwd = slamsph({"run", kDamBreak, "--out", "/etc/passwd"}, dir);
+  EXPECT_EQ(passwd.exit_status, 2) << passwd.output;
+  EXPECT_TRUE(contains(passwd.output, "output folder '/etc/passwd' is an existing file"))
+      << passwd.output;
   const Outcome below = slamsph({"run", kDamBreak, "--out", (dir / "a_file" / "sub").string()}, dir);
   EXPECT_EQ(below.exit_status, 2) << below.output;
   EXPECT_TRUE(contains(below.output, "cannot create the output folder")) << below.output;
@@ -170,6 +175,9 @@ TEST(UserMistakes, DirectoryAsTheCaseFileIsNamed) {
     EXPECT_EQ(r.exit_status, 2) << command << "\n" << r.output;
     EXPECT_TRUE(contains(r.output, dir.string() + ": is a directory, not a")) << r.output;
   }
+  const Outcome tmp = slamsph({"run", "/tmp"}, dir);  // the command of the report
+  EXPECT_EQ(tmp.exit_status, 2) << tmp.output;
+  EXPECT_TRUE(contains(tmp.output, "error: /tmp: is a directory, not a case file")) << tmp.output;
 }
 
 // ---- 4, 5. bodies ----------------------------------------------------------------------------
