@@ -266,7 +266,12 @@ MeasuredRate measureRate(const CaseConfig& cfg, int threads) {
     if (threads > 0) omp_set_num_threads(threads);
     Simulation sim(coarse);
     coupling::CoupledSystem& system = sim.system();
-    const double dt = sim.firstTimeStep();
+    // The step of (15) at the flow speed expected, as the run will take it: the fluid at rest
+    // allows a longer one, over which the bodies would move further than in the run, and the
+    // neighbour lists would be rebuilt more often than there.
+    const double dt =
+        std::min(sim.firstTimeStep(), coarse.time.cfl * coarse.fluid.h0_m /
+                                          (coarse.fluid.c0_ms + expectedFlowSpeed(coarse)));
     double t = 0.0;
     double particle_steps = 0.0;
     auto start = std::chrono::steady_clock::now();

@@ -72,8 +72,12 @@ def similarity_cv(deadrise_deg):
     if abs(deadrise_deg - 30.0) < 1e-9:
         header, d = read_table(REFERENCE_DIR / SIMILARITY_CSV)
         return float(d[0, header.index("Cv")])
-    header, d = read_table(REFERENCE_DIR / SIMILARITY_WEDGES_CSV)
-    beta, cv = d[:, header.index("beta_deg")], d[:, header.index("Cv")]
+    # Not every angle has every column: empty cells are read as missing.
+    rows = [ln.split(",") for ln in (REFERENCE_DIR / SIMILARITY_WEDGES_CSV).read_text().splitlines()
+            if ln.strip() and not ln.startswith("#")]
+    header = rows[0]
+    table = np.array([[float(c) if c.strip() else np.nan for c in r] for r in rows[1:]])
+    beta, cv = table[:, header.index("beta_deg")], table[:, header.index("Cv")]
     keep = np.isfinite(cv)
     beta, cv = beta[keep], cv[keep]
     if not beta.min() <= deadrise_deg <= beta.max():
