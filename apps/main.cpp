@@ -18,6 +18,7 @@
 #include "apps/RunFolder.hpp"
 #include "apps/Simulation.hpp"
 #include "apps/Study.hpp"
+#include "apps/ThreadWaitPolicy.hpp"
 #include "apps/Version.hpp"
 
 namespace {
@@ -275,6 +276,7 @@ int study(const CommandLine& cl) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  slamsph::app::applyThreadWaitPolicy(argv);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kHelp, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
