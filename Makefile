@@ -22,7 +22,7 @@ test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 1500
 
 bench: build
-	@bash scripts/bench
+	@BASE="$(BASE)" bash scripts/bench
 
 validate: build
 	@bash scripts/validate
