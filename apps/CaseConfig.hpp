@@ -88,10 +88,17 @@ struct DomainConfig {
   double margin_m = 0.5;  ///< enlargement of the tank box when limits are not given [m]
 };
 
+/// What sets the time step (`time.step_rule`).
+enum class TimeStepRule {
+  SoundPlusSpeed,  ///< K·min h_i/(c_i + |v_i|) (the default)
+  Oger2006         ///< K·min h_i/(c_i·(1 + 0.6α)), Oger et al. 2006 (15)
+};
+
 /// `[time]`: integration, Oger et al. 2006 third-order Runge-Kutta with step (15).
 struct TimeConfig {
   double end_s = 1.0;        ///< simulated end time [s]
   double cfl = 0.23;         ///< K of the time step (15) [-]
+  TimeStepRule step_rule = TimeStepRule::SoundPlusSpeed;  ///< what sets the step
   double dt_max_s = 1.0e-3;  ///< upper bound of the step [s]
   long max_steps = 0;        ///< stop after this many steps (0: no limit)
 };

@@ -29,6 +29,11 @@ constexpr std::array<std::pair<GhostPressureRule, std::string_view>, 2> kGhostPr
     {GhostPressureRule::Hydrostatic, "hydrostatic"},
 }};
 
+constexpr std::array<std::pair<TimeStepRule, std::string_view>, 2> kStepRuleNames{{
+    {TimeStepRule::SoundPlusSpeed, "sound_plus_speed"},
+    {TimeStepRule::Oger2006, "oger2006"},
+}};
+
 constexpr std::array<std::pair<HullShapeKind, std::string_view>, 3> kHullShapeNames{{
     {HullShapeKind::Wedge, "wedge"},
     {HullShapeKind::Cylinder, "cylinder"},
@@ -101,6 +106,9 @@ std::string_view toString(GhostPressureRule rule) {
   return nameOf(kGhostPressureNames, rule);
 }
 
+std::string_view toString(TimeStepRule rule) {
+  return nameOf(kStepRuleNames, rule);
+}
 std::string_view toString(HullShapeKind shape) {
   return nameOf(kHullShapeNames, shape);
 }
@@ -130,6 +138,9 @@ std::optional<GhostPressureRule> ghostPressureRuleFromString(std::string_view na
   return valueOf<GhostPressureRule>(kGhostPressureNames, name);
 }
 
+std::optional<TimeStepRule> timeStepRuleFromString(std::string_view name) {
+  return valueOf<TimeStepRule>(kStepRuleNames, name);
+}
 std::optional<HullShapeKind> hullShapeKindFromString(std::string_view name) {
   return valueOf<HullShapeKind>(kHullShapeNames, name);
 }
@@ -157,6 +168,9 @@ std::vector<std::string> tankShapeNames() {
 }
 std::vector<std::string> ghostPressureRuleNames() {
   return namesOf(kGhostPressureNames);
+}
+std::vector<std::string> timeStepRuleNames() {
+  return namesOf(kStepRuleNames);
 }
 std::vector<std::string> hullShapeKindNames() {
   return namesOf(kHullShapeNames);

@@ -19,6 +19,8 @@ std::string_view toString(DensityDiffusion diffusion);
 std::string_view toString(TankShape shape);
 /// Case-file name of a ghost pressure rule: "copy" or "hydrostatic".
 std::string_view toString(GhostPressureRule rule);
+/// Case-file name of a time-step rule: "sound_plus_speed" or "oger2006".
+std::string_view toString(TimeStepRule rule);
 /// Case-file name of a hull shape: "wedge", "cylinder" or "polygon".
 std::string_view toString(HullShapeKind shape);
 /// Case-file name of a body mode: "fixed", "imposed" or "free".
@@ -38,6 +40,8 @@ std::optional<DensityDiffusion> densityDiffusionFromString(std::string_view name
 std::optional<TankShape> tankShapeFromString(std::string_view name);
 /// The ghost pressure rule spelled `name`, or nothing.
 std::optional<GhostPressureRule> ghostPressureRuleFromString(std::string_view name);
+/// The time-step rule spelled `name`, or nothing.
+std::optional<TimeStepRule> timeStepRuleFromString(std::string_view name);
 /// The hull shape spelled `name`, or nothing.
 std::optional<HullShapeKind> hullShapeKindFromString(std::string_view name);
 /// The body mode spelled `name`, or nothing.
@@ -57,6 +61,8 @@ std::vector<std::string> densityDiffusionNames();
 std::vector<std::string> tankShapeNames();
 /// Every case-file name of GhostPressureRule, in declaration order.
 std::vector<std::string> ghostPressureRuleNames();
+/// Every case-file name of TimeStepRule, in declaration order.
+std::vector<std::string> timeStepRuleNames();
 /// Every case-file name of HullShapeKind, in declaration order.
 std::vector<std::string> hullShapeKindNames();
 /// Every case-file name of BodyMode, in declaration order.

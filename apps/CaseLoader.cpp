@@ -150,6 +150,7 @@ TimeConfig readTime(TableReader reader) {
   if (reader.read("cfl", time.cfl)) {
     reader.expect(time.cfl > 0.0 && time.cfl <= 3.0, "cfl", "a number in (0, 3]");
   }
+  reader.readEnum("step_rule", time.step_rule, timeStepRuleFromString, timeStepRuleNames());
   readPositive(reader, "dt_max_s", time.dt_max_s);
   readNonNegative(reader, "max_steps", time.max_steps);
   reader.finish();

@@ -95,6 +95,7 @@ void writeTimeNeighboursOutputRun(std::ostream& out, const CaseConfig& config) {
   out << "\n[time]\n";
   writeNumber(out, "end_s", config.time.end_s);
   writeNumber(out, "cfl", config.time.cfl);
+  writeString(out, "step_rule", toString(config.time.step_rule));
   writeNumber(out, "dt_max_s", config.time.dt_max_s);
   writeInteger(out, "max_steps", config.time.max_steps);
   out << "\n[neighbours]\n";

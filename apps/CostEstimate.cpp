@@ -151,6 +151,15 @@ double skippedTime(const CaseConfig& cfg) {
   return any_free && std::isfinite(skip) ? std::min(skip, cfg.time.end_s) : 0.0;
 }
 
+/// The step the case's rule gives at the finest h with the flow speed `u` [s].
+double stepAt(const CaseConfig& cfg, double u) {
+  const double alpha = cfg.physics.artificial_viscosity ? cfg.physics.alpha : 0.0;
+  const double speeds = cfg.time.step_rule == TimeStepRule::Oger2006
+                            ? cfg.fluid.c0_ms * (1.0 + 0.6 * alpha)
+                            : cfg.fluid.c0_ms + u;
+  return std::min(cfg.time.cfl * cfg.fluid.h0_m / speeds, cfg.time.dt_max_s);
+}
+
 std::string gigabytes(double bytes) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g GB", bytes / 1e9);
@@ -218,8 +227,7 @@ CostEstimate estimateCost(const CaseConfig& cfg, int threads) {
   e.particles = estimatedParticleCount(cfg);
   e.memory_bytes = kBaseBytes + kBytesPerParticle * e.particles;
   e.flow_speed_ms = expectedFlowSpeed(cfg);
-  e.dt_s = std::min(cfg.time.cfl * cfg.fluid.h0_m / (cfg.fluid.c0_ms + e.flow_speed_ms),
-                    cfg.time.dt_max_s);
+  e.dt_s = stepAt(cfg, e.flow_speed_ms);
   e.stepped_time_s = std::max(0.0, cfg.time.end_s - skippedTime(cfg));
   e.steps = std::ceil(e.stepped_time_s / e.dt_s);
   if (cfg.time.max_steps > 0) e.steps = std::min(e.steps, static_cast<double>(cfg.time.max_steps));
@@ -269,9 +277,7 @@ MeasuredRate measureRate(const CaseConfig& cfg, int threads) {
     // The step of (15) at the flow speed expected, as the run will take it: the fluid at rest
     // allows a longer one, over which the bodies would move further than in the run, and the
     // neighbour lists would be rebuilt more often than there.
-    const double dt =
-        std::min(sim.firstTimeStep(), coarse.time.cfl * coarse.fluid.h0_m /
-                                          (coarse.fluid.c0_ms + expectedFlowSpeed(coarse)));
+    const double dt = std::min(sim.firstTimeStep(), stepAt(coarse, expectedFlowSpeed(coarse)));
     double t = 0.0;
     double particle_steps = 0.0;
     auto start = std::chrono::steady_clock::now();

@@ -23,6 +23,8 @@ fluid::FluidParams fluidParams(const CaseConfig& cfg) {
   prm.skin_velocity_max = cfg.neighbours.skin_velocity_max;
   prm.sort_every = cfg.neighbours.sort_every;
   prm.cfl = cfg.time.cfl;
+  prm.step_rule = cfg.time.step_rule == TimeStepRule::Oger2006 ? fluid::StepRule::Oger2006
+                                                                : fluid::StepRule::SoundPlusSpeed;
   prm.domain = domainBox(cfg);
   return prm;
 }

@@ -299,6 +299,13 @@ void FluidSolver::stageUpdate(double a, double b, double dt) {
 double FluidSolver::stableTimeStep() const {
   const std::size_t n = ps_.fluidCount();
   double dt = std::numeric_limits<double>::infinity();
+  if (prm_.step_rule == StepRule::Oger2006) {
+    // Oger et al. 2006 (15): the sound speed and the artificial viscosity, no flow speed.
+#pragma omp parallel for schedule(static) reduction(min : dt)
+    for (std::size_t i = 0; i < n; ++i)
+      dt = std::min(dt, ps_.h[i] / ps_.c[i]);
+    return prm_.cfl * dt / (1.0 + 0.6 * prm_.alpha);
+  }
 #pragma omp parallel for schedule(static) reduction(min : dt)
   for (std::size_t i = 0; i < n; ++i) {
     const double speed = std::sqrt(ps_.vx[i] * ps_.vx[i] + ps_.vy[i] * ps_.vy[i]);

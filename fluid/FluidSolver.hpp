@@ -20,6 +20,15 @@ struct DomainBox {
   double x_min, x_max, y_min, y_max;  ///< limits [m]
 };
 
+/// The time step of the RK3 scheme.
+enum class StepRule {
+  /// δt = K·min_i h_i/(c_i + |v_i|): the sound speed plus each particle's speed (beyond the
+  /// paper: a fast jet shortens the step).
+  SoundPlusSpeed,
+  /// δt = K·min_i h_i/(c_i·(1 + 0.6α)), Oger et al. 2006 eq. (15) as printed.
+  Oger2006
+};
+
 /// Physical and numerical parameters of the fluid.
 struct FluidParams {
   TaitParams eos;        ///< Tait EOS (3)
@@ -32,6 +41,7 @@ struct FluidParams {
   double skin_velocity_max = 4.0;
   int sort_every = 10;                                 ///< reorder by cell every N list builds
   double cfl = 0.23;                                   ///< K of the time step (15)
+  StepRule step_rule = StepRule::SoundPlusSpeed;       ///< what sets the time step
   GhostPressure ghost_pressure = GhostPressure::Copy;  ///< ghost pressure rule
   /// Put fluid particles that crossed a tank wall or into a hull back (mirror position,
   /// reflected normal velocity) before each evaluation: mirror ghosts repel a particle less the
@@ -75,7 +85,8 @@ class FluidSolver {
   /// RK system: u = a·u^n + b·(u + Δt·L(u)).
   void stageUpdate(double a, double b, double dt);
 
-  /// Time step (15): K·min_i h_i / (c_i + |v_i|) [s].
+  /// Time step [s]: K·min_i h_i / (c_i + |v_i|), or with StepRule::Oger2006
+  /// K·min_i h_i / (c_i·(1 + 0.6α)), Oger et al. 2006 (15).
   double stableTimeStep() const;
 
   /// Particle rows (fluid, then ghosts).
