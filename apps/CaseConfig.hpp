@@ -96,11 +96,11 @@ enum class TimeStepRule {
 
 /// `[time]`: integration, Oger et al. 2006 third-order Runge-Kutta with step (15).
 struct TimeConfig {
-  double end_s = 1.0;        ///< simulated end time [s]
-  double cfl = 0.23;         ///< K of the time step (15) [-]
+  double end_s = 1.0;                                     ///< simulated end time [s]
+  double cfl = 0.23;                                      ///< K of the time step (15) [-]
   TimeStepRule step_rule = TimeStepRule::SoundPlusSpeed;  ///< what sets the step
-  double dt_max_s = 1.0e-3;  ///< upper bound of the step [s]
-  long max_steps = 0;        ///< stop after this many steps (0: no limit)
+  double dt_max_s = 1.0e-3;                               ///< upper bound of the step [s]
+  long max_steps = 0;  ///< stop after this many steps (0: no limit)
 };
 
 /// `[neighbours]`: cell grid + Verlet list.

@@ -455,8 +455,9 @@ CaseConfig parseCase(std::string_view toml_text, const std::string& source_name,
 CaseConfig loadCase(const std::string& path, const std::vector<std::string>& overrides) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
-    throw CaseError({path, 0, "", "is a directory, not a case file (give the path of a .toml "
-                                  "case file, e.g. cases/zhao_wedge_imposed.toml)"});
+    throw CaseError({path, 0, "",
+                     "is a directory, not a case file (give the path of a .toml "
+                     "case file, e.g. cases/zhao_wedge_imposed.toml)"});
   }
   std::ifstream file(path, std::ios::binary);
   if (!file) throw CaseError({path, 0, "", "cannot open the case file"});

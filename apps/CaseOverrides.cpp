@@ -73,8 +73,8 @@ std::size_t selectElement(const toml::array& array, const std::string& path,
     if (!name.empty() && name == selector) return i;
     names += (names.empty() ? "\"" : ", \"") + name + "\"";
   }
-  failOverride(key, "no [[" + path + "]] named \"" + selector + "\" (names: " +
-                        (names.empty() ? std::string("none") : names) + ")");
+  failOverride(key, "no [[" + path + "]] named \"" + selector +
+                        "\" (names: " + (names.empty() ? std::string("none") : names) + ")");
 }
 
 /// `part` as `NAME[N]`: NAME, and N in `index` (npos when `part` has no index).
@@ -120,8 +120,8 @@ Place descend(Place at, const std::vector<std::string>& parts, std::size_t& i,
                               path + "[N].KEY=VALUE");
       }
       if (i + 2 >= parts.size()) {
-        failOverride(key, "give the element of [[" + path + "]] and a key: " + path +
-                              ".NAME.KEY=VALUE");
+        failOverride(key,
+                     "give the element of [[" + path + "]] and a key: " + path + ".NAME.KEY=VALUE");
       }
       index = selectElement(array, path, parts[++i], key);
     }
@@ -130,7 +130,8 @@ Place descend(Place at, const std::vector<std::string>& parts, std::size_t& i,
     }
     return {array.get(index)->as_table(), path + "[" + std::to_string(index) + "]"};
   }
-  if (!node || index != std::string::npos) failOverride(key, "'" + path + "' is not an array of tables");
+  if (!node || index != std::string::npos)
+    failOverride(key, "'" + path + "' is not an array of tables");
   if (!node->is_table()) failOverride(key, "'" + path + "' is not a table");
   return {node->as_table(), path};
 }

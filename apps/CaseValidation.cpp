@@ -256,10 +256,10 @@ void checkBodiesApart(const CaseConfig& config, const std::vector<bodies::HullPo
       const BodyConfig& a = config.bodies[j];
       const BodyConfig& b = config.bodies[i];
       body_readers[i].fail(
-          "x_m", "body " + tomlQuoted(b.name) + " (body[" + std::to_string(i) + "]) at x_m = " +
-                     shortNumber(b.x_m) + ", y_m = " + shortNumber(b.y_m) + " overlaps body " +
-                     tomlQuoted(a.name) + " (body[" + std::to_string(j) + "]) at x_m = " +
-                     shortNumber(a.x_m) + ", y_m = " + shortNumber(a.y_m) +
+          "x_m", "body " + tomlQuoted(b.name) + " (body[" + std::to_string(i) +
+                     "]) at x_m = " + shortNumber(b.x_m) + ", y_m = " + shortNumber(b.y_m) +
+                     " overlaps body " + tomlQuoted(a.name) + " (body[" + std::to_string(j) +
+                     "]) at x_m = " + shortNumber(a.x_m) + ", y_m = " + shortNumber(a.y_m) +
                      " at t = 0: move one of them, or set run.allow_overlapping_bodies = true "
                      "if contact is intended");
     }

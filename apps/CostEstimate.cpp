@@ -115,8 +115,9 @@ double bodySpeed(const BodyConfig& body, const CaseConfig& cfg) {
   double v = std::hypot(body.vx_ms, body.vy_ms);
   if (body.mode == BodyMode::Imposed && !body.velocity_csv.empty()) {
     coupling::VelocityCsvOptions opt;
-    opt.vertical_sign = body.velocity_csv_down_positive ? coupling::VerticalVelocitySign::DownPositive
-                                                        : coupling::VerticalVelocitySign::UpPositive;
+    opt.vertical_sign = body.velocity_csv_down_positive
+                            ? coupling::VerticalVelocitySign::DownPositive
+                            : coupling::VerticalVelocitySign::UpPositive;
     const auto motion = coupling::ImposedMotion::fromCsv(body.velocity_csv, opt);
     v = 0.0;
     for (const auto& s : motion.samples())

@@ -236,8 +236,8 @@ std::vector<std::string> FieldWriter::readCompleteEntries() {
   recovery_note_ = h5_path_ + ": incomplete snapshot(s) removed: " + defects + "; the last " +
                    "complete one is " +
                    (entries_.empty() ? std::string("none")
-                                     : entries_.back().group + " at t = " +
-                                           exactText(entries_.back().time_s) + " s");
+                                     : entries_.back().group +
+                                           " at t = " + exactText(entries_.back().time_s) + " s");
   return broken;
 }
 

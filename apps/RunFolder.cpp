@@ -61,8 +61,8 @@ void makeFolder(const std::string& dir) {
   if (fs::exists(status)) return;
   fs::create_directories(dir, error);
   if (error) {
-    throw RunFolderError("cannot create the output folder " + quoted(dir) + ": " +
-                         error.message() + " (give --out a path where a folder can be made)");
+    throw RunFolderError("cannot create the output folder " + quoted(dir) + ": " + error.message() +
+                         " (give --out a path where a folder can be made)");
   }
 }
 
@@ -93,9 +93,9 @@ FolderLock lockFolder(const std::string& dir) {
   std::string holder;
   FolderLock lock = FolderLock::tryLock(dir, holder);
   if (!lock.held()) {
-    throw RunFolderError("output folder " + quoted(dir) + " is in use by another slamsph run: " +
-                         holder + " holds " + lockPath(dir) +
-                         "; wait for it to end, or give another --out");
+    throw RunFolderError("output folder " + quoted(dir) +
+                         " is in use by another slamsph run: " + holder + " holds " +
+                         lockPath(dir) + "; wait for it to end, or give another --out");
   }
   return lock;
 }
@@ -123,8 +123,7 @@ FolderLock FolderLock::tryLock(const std::string& dir, std::string& holder) {
   const std::string path = lockPath(dir);
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) {
-    throw RunFolderError("cannot open the lock file " + quoted(path) + ": " +
-                         std::strerror(errno));
+    throw RunFolderError("cannot open the lock file " + quoted(path) + ": " + std::strerror(errno));
   }
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     holder = holderOf(fd);

@@ -24,7 +24,7 @@ fluid::FluidParams fluidParams(const CaseConfig& cfg) {
   prm.sort_every = cfg.neighbours.sort_every;
   prm.cfl = cfg.time.cfl;
   prm.step_rule = cfg.time.step_rule == TimeStepRule::Oger2006 ? fluid::StepRule::Oger2006
-                                                                : fluid::StepRule::SoundPlusSpeed;
+                                                               : fluid::StepRule::SoundPlusSpeed;
   prm.domain = domainBox(cfg);
   return prm;
 }

@@ -126,8 +126,8 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     std::error_code ignored;
     std::filesystem::remove(out / "checkpoint.h5.tmp", ignored);
     std::ostringstream msg;
-    msg << "writing the outputs failed at step " << report_->figures().steps << ", t = "
-        << report_->figures().simulated_time_s << " s: " << error.what() << "; ";
+    msg << "writing the outputs failed at step " << report_->figures().steps
+        << ", t = " << report_->figures().simulated_time_s << " s: " << error.what() << "; ";
     if (last_checkpoint_t_ >= 0.0) {
       msg << "the last checkpoint (t = " << last_checkpoint_t_ << " s) in "
           << (out / "checkpoint.h5").string()
@@ -193,7 +193,8 @@ RunOutcome Simulation::runLoop(const RunOptions& opt) {
   const auto mode = opt.resume ? CsvWriter::Mode::Append : CsvWriter::Mode::Truncate;
   FieldWriter fields(opt.out_dir,
                      opt.resume ? FieldWriter::Mode::Append : FieldWriter::Mode::Truncate);
-  if (!fields.recoveryNote().empty()) std::fprintf(stderr, "note: %s\n", fields.recoveryNote().c_str());
+  if (!fields.recoveryNote().empty())
+    std::fprintf(stderr, "note: %s\n", fields.recoveryNote().c_str());
   BodyOutputs body_out(cfg_, opt.out_dir, system_->bodies(), mode);
   CsvWriter energy_csv((out / "energy.csv").string(),
                        {"t", "kinetic_J", "potential_J", "compressive_J", "total_J", "mass_kg"},

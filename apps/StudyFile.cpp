@@ -346,8 +346,9 @@ std::string safeFolderName(const std::string& text) {
 StudySpec loadStudy(const std::string& path) {
   std::error_code is_dir_error;
   if (std::filesystem::is_directory(path, is_dir_error)) {
-    throw CaseError({path, 0, "", "is a directory, not a study file (give the path of a .toml "
-                                  "study file, e.g. cases/studies/resolution.toml)"});
+    throw CaseError({path, 0, "",
+                     "is a directory, not a study file (give the path of a .toml "
+                     "study file, e.g. cases/studies/resolution.toml)"});
   }
   const std::optional<std::string> read = readTextFile(path);
   if (!read) throw CaseError({path, 0, "", "cannot open the study file"});

@@ -242,11 +242,12 @@ std::vector<TableReader> TableReader::tableArray(std::string_view key) {
         return set == path || (set.starts_with(path) && set[path.size()] == '.');
       });
   if (whole) {
-    throw CaseError(
-        {std::string(kOverrideFile), 0, path,
-         "arrays of tables ([[" + path + "]]) can't be set with --set as a whole; set a key of "
-         "one element: --set " + path + "[N].KEY=VALUE, or " + path +
-             ".NAME.KEY=VALUE for a named [[body]] or [[sensor]]"});
+    throw CaseError({std::string(kOverrideFile), 0, path,
+                     "arrays of tables ([[" + path +
+                         "]]) can't be set with --set as a whole; set a key of "
+                         "one element: --set " +
+                         path + "[N].KEY=VALUE, or " + path +
+                         ".NAME.KEY=VALUE for a named [[body]] or [[sensor]]"});
   }
   std::vector<TableReader> readers;
   if (!node) return readers;

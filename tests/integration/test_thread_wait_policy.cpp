@@ -32,8 +32,8 @@ std::string environmentOfRun(const std::vector<std::string>& env) {
     for (const std::string& e : env)
       ::putenv(const_cast<char*>(e.c_str()));
     const std::string case_file = std::string(SLAMSPH_SOURCE_DIR) + "/cases/dambreak_small.toml";
-    ::execl(SLAMSPH_BIN, SLAMSPH_BIN, "run", case_file.c_str(), "--out", out.c_str(),
-            "--overwrite", "--quiet", "--threads", "1", static_cast<char*>(nullptr));
+    ::execl(SLAMSPH_BIN, SLAMSPH_BIN, "run", case_file.c_str(), "--out", out.c_str(), "--overwrite",
+            "--quiet", "--threads", "1", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   std::string text;

@@ -32,7 +32,8 @@ namespace fs = std::filesystem;
 using slamsph::test::readText;
 
 const std::string kDamBreak = std::string(SLAMSPH_SOURCE_DIR) + "/cases/dambreak_small.toml";
-const std::string kWedge = std::string(SLAMSPH_SOURCE_DIR) + "/cases/wedge30_constant_velocity.toml";
+const std::string kWedge =
+    std::string(SLAMSPH_SOURCE_DIR) + "/cases/wedge30_constant_velocity.toml";
 const std::string kZhao = std::string(SLAMSPH_SOURCE_DIR) + "/cases/zhao_wedge_imposed.toml";
 
 fs::path tmpDir(const std::string& name) {
@@ -62,7 +63,8 @@ pid_t start(const std::vector<std::string>& args, const fs::path& log, long limi
     ::dup2(fd, 1);
     ::dup2(fd, 2);
     if (limit_kb > 0) {
-      const rlimit limit{static_cast<rlim_t>(limit_kb) * 1024, static_cast<rlim_t>(limit_kb) * 1024};
+      const rlimit limit{static_cast<rlim_t>(limit_kb) * 1024,
+                         static_cast<rlim_t>(limit_kb) * 1024};
       ::setrlimit(RLIMIT_FSIZE, &limit);
     }
     ::execv(args[0].c_str(), argv.data());
@@ -103,11 +105,12 @@ TEST(UserMistakes, ResolutionTypoIsRefusedBeforeAllocating) {
     EXPECT_EQ(r.exit_status, 2) << r.output;
     EXPECT_TRUE(contains(r.output, "key 'fluid.h0_m': the case needs about")) << r.output;
     EXPECT_TRUE(contains(r.output, "fluid particles at h0 = ")) << r.output;
-    // The bound of the issue: a refused case must not have allocated its particles.
+    // 100 MB: a refused case must not have allocated its particles (they would take GBs).
     EXPECT_LT(r.max_rss_kb, 100 * 1024) << h0;
   }
   const fs::path out = dir / "out";
-  const Outcome run = slamsph({"run", kZhao, "--out", out.string(), "--set", "fluid.h0_m=1e-5"}, dir);
+  const Outcome run =
+      slamsph({"run", kZhao, "--out", out.string(), "--set", "fluid.h0_m=1e-5"}, dir);
   EXPECT_EQ(run.exit_status, 2) << run.output;
   EXPECT_LT(run.max_rss_kb, 100 * 1024);
   EXPECT_FALSE(fs::exists(out)) << "a refused run created its output folder";
@@ -146,12 +149,13 @@ TEST(UserMistakes, OutputPathThatCannotBeAFolderIsBadInput) {
   const Outcome file = slamsph({"run", kDamBreak, "--out", (dir / "a_file").string()}, dir);
   EXPECT_EQ(file.exit_status, 2) << file.output;
   EXPECT_TRUE(contains(file.output, "is an existing file, not a folder")) << file.output;
-  // The command of the report: an existing file of the system.
+  // An existing system file, as a user would mistype it.
   const Outcome passwd = slamsph({"run", kDamBreak, "--out", "/etc/passwd"}, dir);
   EXPECT_EQ(passwd.exit_status, 2) << passwd.output;
   EXPECT_TRUE(contains(passwd.output, "output folder '/etc/passwd' is an existing file"))
       << passwd.output;
-  const Outcome below = slamsph({"run", kDamBreak, "--out", (dir / "a_file" / "sub").string()}, dir);
+  const Outcome below =
+      slamsph({"run", kDamBreak, "--out", (dir / "a_file" / "sub").string()}, dir);
   EXPECT_EQ(below.exit_status, 2) << below.output;
   EXPECT_TRUE(contains(below.output, "cannot create the output folder")) << below.output;
   // /proc takes no new files, even from root: an existing folder that cannot be written.
@@ -175,7 +179,7 @@ TEST(UserMistakes, DirectoryAsTheCaseFileIsNamed) {
     EXPECT_EQ(r.exit_status, 2) << command << "\n" << r.output;
     EXPECT_TRUE(contains(r.output, dir.string() + ": is a directory, not a")) << r.output;
   }
-  const Outcome tmp = slamsph({"run", "/tmp"}, dir);  // the command of the report
+  const Outcome tmp = slamsph({"run", "/tmp"}, dir);  // a folder for the case file
   EXPECT_EQ(tmp.exit_status, 2) << tmp.output;
   EXPECT_TRUE(contains(tmp.output, "error: /tmp: is a directory, not a case file")) << tmp.output;
 }
@@ -192,8 +196,9 @@ TEST(UserMistakes, OverlappingBodiesAreNamedUnlessContactIsIntended) {
   const std::string path = (dir / "two.toml").string();
   const Outcome r = slamsph({"check", path}, dir);
   EXPECT_EQ(r.exit_status, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, "body \"right\" (body[1]) at x_m = 0.5, y_m = 0.5 overlaps body "
-                                 "\"left\" (body[0])"))
+  EXPECT_TRUE(contains(r.output,
+                       "body \"right\" (body[1]) at x_m = 0.5, y_m = 0.5 overlaps body "
+                       "\"left\" (body[0])"))
       << r.output;
   EXPECT_EQ(slamsph({"check", path, "--set", "run.allow_overlapping_bodies=true"}, dir).exit_status,
             0);
@@ -203,8 +208,8 @@ TEST(UserMistakes, OverlappingBodiesAreNamedUnlessContactIsIntended) {
 
 TEST(UserMistakes, SetReachesBodiesAndSensorsByName) {
   const fs::path dir = tmpDir("set_bodies");
-  const Outcome r = slamsph({"check", kWedge, "--set", "body.wedge.hull.deadrise_deg=20",
-                             "--set", "body.wedge.vy_ms=-3", "--set", "sensor.P_keel_2cm.z_m=0.05"},
+  const Outcome r = slamsph({"check", kWedge, "--set", "body.wedge.hull.deadrise_deg=20", "--set",
+                             "body.wedge.vy_ms=-3", "--set", "sensor.P_keel_2cm.z_m=0.05"},
                             dir);
   ASSERT_EQ(r.exit_status, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "deadrise_deg = 20.0")) << r.output;
@@ -212,15 +217,17 @@ TEST(UserMistakes, SetReachesBodiesAndSensorsByName) {
   EXPECT_TRUE(contains(r.output, "z_m = 0.05")) << r.output;
   const Outcome range = slamsph({"check", kWedge, "--set", "body.wedge.hull.deadrise_deg=95"}, dir);
   EXPECT_EQ(range.exit_status, 2);
-  EXPECT_TRUE(contains(range.output, "--set: key 'body[0].hull.deadrise_deg': expected a number "
-                                     "in (0, 90), got 95"))
+  EXPECT_TRUE(contains(range.output,
+                       "--set: key 'body[0].hull.deadrise_deg': expected a number "
+                       "in (0, 90), got 95"))
       << range.output;
   const Outcome unknown = slamsph({"check", kWedge, "--set", "body.hull.y_m=1"}, dir);
   EXPECT_EQ(unknown.exit_status, 2);
   EXPECT_TRUE(contains(unknown.output, "no [[body]] named \"hull\" (names: \"wedge\")"))
       << unknown.output;
   const Outcome study = slamsph(
-      {"study", std::string(SLAMSPH_SOURCE_DIR) + "/cases/studies/deadrise.toml", "--dry-run"}, dir);
+      {"study", std::string(SLAMSPH_SOURCE_DIR) + "/cases/studies/deadrise.toml", "--dry-run"},
+      dir);
   EXPECT_EQ(study.exit_status, 0) << study.output;
   EXPECT_TRUE(contains(study.output, "--set body.wedge.hull.deadrise_deg=10.0")) << study.output;
 }
@@ -232,11 +239,10 @@ TEST(UserMistakes, FullDiskStopsTheRunAndKeepsTheLastCheckpoint) {
   const fs::path out = dir / "out";
   // A snapshot of the 5 253-particle dam break takes about 0.4 MB: the fourth one (t = 15 ms)
   // takes fields.h5 past 1.5 MB, while a checkpoint (about 0.5 MB) fits.
-  const Outcome r =
-      slamsph({"run", kDamBreak, "--out", out.string(), "--quiet", "--threads", "1", "--set",
-               "time.end_s=0.05", "--set", "output.fields_every_s=0.005", "--set",
-               "output.checkpoint_every_s=0.005"},
-              dir, 1500);
+  const Outcome r = slamsph({"run", kDamBreak, "--out", out.string(), "--quiet", "--threads", "1",
+                             "--set", "time.end_s=0.05", "--set", "output.fields_every_s=0.005",
+                             "--set", "output.checkpoint_every_s=0.005"},
+                            dir, 1500);
   EXPECT_EQ(r.exit_status, 3) << r.output;
   EXPECT_TRUE(contains(r.output, "writing the outputs failed at step")) << r.output;
   EXPECT_TRUE(contains(r.output, (out / "fields.h5").string())) << r.output;
@@ -247,7 +253,8 @@ TEST(UserMistakes, FullDiskStopsTheRunAndKeepsTheLastCheckpoint) {
   EXPECT_GE(c.clock.t, 0.005);
   EXPECT_EQ(c.fluid.size(), 5253u);
   // With room again, the run goes on from there to its end.
-  const Outcome resumed = slamsph({"run", "--resume", out.string(), "--quiet", "--threads", "1"}, dir);
+  const Outcome resumed =
+      slamsph({"run", "--resume", out.string(), "--quiet", "--threads", "1"}, dir);
   EXPECT_EQ(resumed.exit_status, 0) << resumed.output;
 }
 
@@ -287,19 +294,22 @@ TEST(UserMistakes, IncompleteSnapshotIsNamedByResumeAndThePlotTool) {
   // one left snap_000005 with its time and one dataset.
   addIncompleteSnapshot(out / "fields.h5", "snap_000005", 0.025);
   const fs::path log = dir / "plot.log";
-  const Outcome tool = finish(start({"/usr/bin/python3",
-                                     std::string(SLAMSPH_SOURCE_DIR) + "/tools/plot_fields.py",
-                                     out.string(), "--out", (dir / "plots").string()},
-                                    log),
-                              log);
+  const Outcome tool =
+      finish(start({"/usr/bin/python3", std::string(SLAMSPH_SOURCE_DIR) + "/tools/plot_fields.py",
+                    out.string(), "--out", (dir / "plots").string()},
+                   log),
+             log);
   EXPECT_EQ(tool.exit_status, 0) << tool.output;
-  EXPECT_TRUE(contains(tool.output, "incomplete snapshot(s) left out: snap_000005 (no dataset "
-                                    "'y'); the last complete one is snap_000004 at t = 0.02 s"))
+  EXPECT_TRUE(contains(tool.output,
+                       "incomplete snapshot(s) left out: snap_000005 (no dataset "
+                       "'y'); the last complete one is snap_000004 at t = 0.02 s"))
       << tool.output;
-  const Outcome resumed = slamsph({"run", "--resume", out.string(), "--quiet", "--threads", "1"}, dir);
+  const Outcome resumed =
+      slamsph({"run", "--resume", out.string(), "--quiet", "--threads", "1"}, dir);
   EXPECT_EQ(resumed.exit_status, 0) << resumed.output;
-  EXPECT_TRUE(contains(resumed.output, "incomplete snapshot(s) removed: snap_000005 (no dataset "
-                                       "'y'); the last complete one is snap_000004 at t = 0.02 s"))
+  EXPECT_TRUE(contains(resumed.output,
+                       "incomplete snapshot(s) removed: snap_000005 (no dataset "
+                       "'y'); the last complete one is snap_000004 at t = 0.02 s"))
       << resumed.output;
 }
 
@@ -308,15 +318,16 @@ TEST(UserMistakes, IncompleteSnapshotIsNamedByResumeAndThePlotTool) {
 TEST(UserMistakes, FinishedRunIsNotOverwrittenWithoutOverwrite) {
   const fs::path dir = tmpDir("overwrite");
   const fs::path out = dir / "out";
-  const std::vector<std::string> run{"run",   kDamBreak,         "--out", out.string(),
-                                     "--quiet", "--set", "time.end_s=0.005"};
+  const std::vector<std::string> run{"run",     kDamBreak, "--out",           out.string(),
+                                     "--quiet", "--set",   "time.end_s=0.005"};
   ASSERT_EQ(slamsph(run, dir).exit_status, 0);
   const std::string before = readText(out / "run.json");
   const Outcome again = slamsph(run, dir);
   EXPECT_EQ(again.exit_status, 2) << again.output;
-  EXPECT_TRUE(contains(again.output, "holds the results of a run (case 'dambreak_small', status "
-                                     "completed, simulated time 0.005 s of 0.005 s): give "
-                                     "--overwrite"))
+  EXPECT_TRUE(contains(again.output,
+                       "holds the results of a run (case 'dambreak_small', status "
+                       "completed, simulated time 0.005 s of 0.005 s): give "
+                       "--overwrite"))
       << again.output;
   EXPECT_EQ(readText(out / "run.json"), before);
   std::vector<std::string> overwrite = run;
@@ -327,11 +338,10 @@ TEST(UserMistakes, FinishedRunIsNotOverwrittenWithoutOverwrite) {
 TEST(UserMistakes, FolderInUseIsRefusedAndTakenOverOnceItsHolderIsGone) {
   const fs::path dir = tmpDir("in_use");
   const fs::path out = dir / "out";
-  const pid_t holder =
-      start({SLAMSPH_BIN, "run", kDamBreak, "--out", out.string(), "--quiet", "--threads", "1",
-             "--set", "fluid.h0_m=0.012", "--set", "time.end_s=0.1", "--set",
-             "output.checkpoint_every_s=0.002"},
-            dir / "holder.log");
+  const pid_t holder = start(
+      {SLAMSPH_BIN, "run", kDamBreak, "--out", out.string(), "--quiet", "--threads", "1", "--set",
+       "fluid.h0_m=0.012", "--set", "time.end_s=0.1", "--set", "output.checkpoint_every_s=0.002"},
+      dir / "holder.log");
   // Wait for its lock file to name it and for a first checkpoint to exist.
   const std::string pid_text = std::to_string(holder);
   for (int i = 0; i < 600; ++i) {
@@ -350,8 +360,8 @@ TEST(UserMistakes, FolderInUseIsRefusedAndTakenOverOnceItsHolderIsGone) {
   ::kill(holder, SIGKILL);
   finish(holder, dir / "holder.log");
   // The killed holder's lock file still names it, but its lock went with it.
-  const Outcome taken = slamsph(
-      {"run", "--resume", out.string(), "--quiet", "--threads", "1"}, dir);
+  const Outcome taken =
+      slamsph({"run", "--resume", out.string(), "--quiet", "--threads", "1"}, dir);
   EXPECT_EQ(taken.exit_status, 0) << taken.output;
 }
 
@@ -372,7 +382,8 @@ TEST(UserMistakes, TwoStudiesStartedTogetherShareTheWorkAndTheTable) {
   // Each variant ran once: one "started" line among both invocations, and one run in its log.
   for (const char* variant : {"0_fluid.h0_m=0.01", "1_fluid.h0_m=0.012", "2_fluid.h0_m=0.014"}) {
     const std::string started = std::string("started   ") + variant;
-    const int starts = (contains(a.output, started) ? 1 : 0) + (contains(b.output, started) ? 1 : 0);
+    const int starts =
+        (contains(a.output, started) ? 1 : 0) + (contains(b.output, started) ? 1 : 0);
     EXPECT_EQ(starts, 1) << variant << "\n" << a.output << "\n" << b.output;
     EXPECT_TRUE(contains(readText(out / "runs" / variant / "run.json"), "\"completed\""));
   }

@@ -103,11 +103,11 @@ TEST(CaseBodies, ValidCaseLoadsEverySensorValue) {
 }
 
 TEST(CaseBodies, AbsentBodyKeysTakeTheStructDefaults) {
-  const CaseConfig c =
-      parseCase(std::string(kMinimalCase) + kNoTank +
-                    // two bodies at the default place: they overlap, which is allowed here
-                    "[run]\nallow_overlapping_bodies = true\n[[body]]\n[[body]]\n[[sensor]]\ns_m = 0.0\n",
-                "minimal", {});
+  const CaseConfig c = parseCase(
+      std::string(kMinimalCase) + kNoTank +
+          // two bodies at the default place: they overlap, which is allowed here
+          "[run]\nallow_overlapping_bodies = true\n[[body]]\n[[body]]\n[[sensor]]\ns_m = 0.0\n",
+      "minimal", {});
   ASSERT_EQ(c.bodies.size(), 2u);
   BodyConfig expected;  // the defaults of CaseConfig.hpp
   expectSameBody(c.bodies[0], expected);

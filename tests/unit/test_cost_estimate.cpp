@@ -47,13 +47,12 @@ TEST_P(PaperRun, EstimateIsWithinAQuarterOfTheMeasuredRun) {
 
 INSTANTIATE_TEST_SUITE_P(
     Validation, PaperRun,
-    testing::Values(
-        MeasuredRun{"cases/zhao_wedge_imposed.toml",
-                    "docs/validation/zhao_imposed_h1.2mm_c80/run.json"},
-        MeasuredRun{"cases/zhao_wedge_drop_1dof.toml",
-                    "docs/validation/zhao_drop_1dof_h1.2mm/run.json"},
-        MeasuredRun{"cases/wedge20_heeled_drop_3dof.toml",
-                    "docs/validation/heeled_drop_3dof/h0.95/run.json"}));
+    testing::Values(MeasuredRun{"cases/zhao_wedge_imposed.toml",
+                                "docs/validation/zhao_imposed_h1.2mm_c80/run.json"},
+                    MeasuredRun{"cases/zhao_wedge_drop_1dof.toml",
+                                "docs/validation/zhao_drop_1dof_h1.2mm/run.json"},
+                    MeasuredRun{"cases/wedge20_heeled_drop_3dof.toml",
+                                "docs/validation/heeled_drop_3dof/h0.95/run.json"}));
 
 // The layout count is the builder's: exact for blocks, graded and polar half discs.
 TEST(CostEstimate, ParticleCountIsTheBuildersForEveryLayout) {
@@ -62,21 +61,20 @@ TEST(CostEstimate, ParticleCountIsTheBuildersForEveryLayout) {
         "cases/stability/hydrostatic_graded_5s.toml", "cases/stability/flat_impact_10deg.toml"}) {
     CaseConfig cfg = loadCase(sourcePath(file), {});
     cfg.bodies.clear();  // the estimate counts the particles before those inside hulls go
-    EXPECT_EQ(estimatedParticleCount(cfg),
-              static_cast<double>(initialParticles(cfg).fluidCount()))
+    EXPECT_EQ(estimatedParticleCount(cfg), static_cast<double>(initialParticles(cfg).fluidCount()))
         << file;
   }
-  CaseConfig polar = loadCase(sourcePath("cases/dambreak_small.toml"),
-                              {"fluid.layout=half_disc_polar", "tank.shape=half_disc",
-                               "tank.radius_m=0.5"});
-  EXPECT_EQ(estimatedParticleCount(polar), static_cast<double>(initialParticles(polar).fluidCount()));
+  CaseConfig polar =
+      loadCase(sourcePath("cases/dambreak_small.toml"),
+               {"fluid.layout=half_disc_polar", "tank.shape=half_disc", "tank.radius_m=0.5"});
+  EXPECT_EQ(estimatedParticleCount(polar),
+            static_cast<double>(initialParticles(polar).fluidCount()));
 }
 
 // Past 2 million rings the graded count is the area over Δx²: the refined zone alone is
 // π·r²/(2Δx0²), to which it must tend as h0 → 0 (the graded annulus grows only as log(1/h0)).
 TEST(CostEstimate, GradedCountOfATinyH0TendsToTheRefinedArea) {
-  const CaseConfig cfg =
-      loadCase(sourcePath("cases/zhao_wedge_imposed.toml"), {"fluid.h0_m=1e-8"});
+  const CaseConfig cfg = loadCase(sourcePath("cases/zhao_wedge_imposed.toml"), {"fluid.h0_m=1e-8"});
   const double dx0 = cfg.fluid.h0_m / cfg.fluid.h_over_dx;
   const double r = cfg.fluid.refined_radius_m;
   const double refined = 0.5 * std::acos(-1.0) * r * r / (dx0 * dx0);
