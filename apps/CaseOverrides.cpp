@@ -1,6 +1,7 @@
 /// @file CaseOverrides.cpp
 #include "apps/CaseOverrides.hpp"
 
+#include <cstdio>
 #include <exception>
 #include <stdexcept>
 #include <string_view>
@@ -55,9 +56,12 @@ toml::table parseValue(std::string_view text) {
 /// `name` key (CaseLoader: `body`, `body2`, ...; `P1`, `P2`, ...), or "" for arrays whose
 /// elements have no names.
 std::string defaultName(const std::string& array, std::size_t index) {
-  if (array == "body") return index == 0 ? "body" : "body" + std::to_string(index + 1);
-  if (array == "sensor") return "P" + std::to_string(index + 1);
-  return "";
+  // Formatted, not `"P" + std::to_string(...)`: GCC 12 warns falsely (-Wrestrict) on that.
+  char name[32] = "";
+  if (array == "body" && index == 0) return "body";
+  if (array == "body") std::snprintf(name, sizeof name, "body%zu", index + 1);
+  if (array == "sensor") std::snprintf(name, sizeof name, "P%zu", index + 1);
+  return name;
 }
 
 /// The index of the element of `array` (the array of tables at dotted path `path`) that
