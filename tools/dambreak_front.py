@@ -21,7 +21,7 @@ so besides Z - Z_exp at equal T the script reports the time lead T_sim(Z) - T_ex
 experimental stations; --t-shift adds a constant to the simulated T, and --origin Z0,T0 gives the
 simulated record an experiment's own time origin instead (the shift that makes the front pass Z0
 at T0: Martin & Moyce's Table 1 has T = 0.80 at Z = 1.44). The relative error |Z / Z_exp - 1| at
-the experimental times is reported over T <= 1.5 and T <= 3 (issue 2 item 7's bounds), and for
+the experimental times is reported over T <= 1.5 and T <= 3 (the bounds the dam-break test holds), and for
 n^2 != 2 also over t sqrt(2 g / a) <= 1.5 and 3 (the time in which the issue states them).
 
     python3 tools/dambreak_front.py OUT_DIR --a 1.0 [--n2 2] [--out PNG] [--csv FILE]
@@ -290,7 +290,7 @@ def main(argv=None):
                          f"rms {math.sqrt(float(np.mean(lead ** 2))):.3f};")
             rel = np.abs(np.interp(exp["T"], T, Z) / exp["Z"] - 1.0)
             covered = (exp["T"] >= T.min()) & (exp["T"] <= T.max())
-            # tau = t sqrt(2 g / a), the time of issue 2 item 7 (= T when n^2 = 2)
+            # tau = t sqrt(2 g / a), the time the dam-break bounds are stated in (= T when n^2 = 2)
             tau = exp["T"] * math.sqrt(2.0 / opts.n2)
             for name, x in (("T", exp["T"]), ("t sqrt(2g/a)", tau)):
                 if name != "T" and opts.n2 == 2.0:

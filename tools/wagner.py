@@ -48,7 +48,8 @@ import numpy as np
 
 RHO_WATER = 1000.0
 GRAVITY = 9.81
-SIMILARITY_CV_30 = 13.8  # F / (rho V^3 t), 30 deg similarity solution (13.83; issue 4 uses 13.8)
+# F / (rho V^3 t), 30 deg similarity solution (13.83; the drop model's bounds were set with 13.8)
+SIMILARITY_CV_30 = 13.8
 SIMILARITY_CP_MAX_30 = 6.927  # Zhao & Faltinsen (1993); docs/validation/reference/similarity_*.csv
 CLIP_MODES = ("positive", "peak", "similarity")
 _THETA_POINTS = 4001  # quadrature points on x = c sin(theta); p dx is bounded after clipping

@@ -7,7 +7,7 @@ Forces against ZFA's nonlinear 2-D computation and the measured force (Fig. 15a,
 0.2 m measuring section), the velocity against the measured V(t) (Fig. 15b) and, for a free body,
 the momentum-theory drop model; see tools/plot_bodies.py for the plots and metrics.json.
 
-Then the point check of issue 3 item 4, at the instants where ZFA's curve was read (t <= the end
+Then the point check, at the instants where ZFA's curve was read (t <= the end
 of --window, 15 ms by default): the force averaged over +-0.25 ms (the SPH force carries an
 acoustic ripple; the reference is a smooth line read by eye) against ZFA's nonlinear 2-D force,
 within 10 % plus the reference's reading accuracy (+-250 N on the 0.2 m section, i.e.
@@ -30,7 +30,7 @@ import wagner  # noqa: E402
 
 HALF_WINDOW_S = 0.25e-3  # +-0.25 ms: a 0.5 ms running mean, longer than the acoustic ripple
 READING_N = 250.0  # ZFA Fig. 15a read by eye to +-250 N on the section (reference header)
-REL_TOL = 0.10  # issue 3 item 4
+REL_TOL = 0.10  # the force is held to 10 % + the reading of ZFA's curve
 
 
 def point_check(out_dir, plot_dir, window_end):
@@ -96,7 +96,7 @@ def plot_points(plot_dir, record, t, series, ref, history, rho):
     ax.set_xlim(0.0, 1.1 * max(tk.max(), 1e-4) if tk.size else t.max())
     ax.set_xlabel("t since first contact [s]")
     ax.set_ylabel("vertical force [kN/m]")
-    ax.set_title("force at ZFA's read instants (issue 3 item 4)")
+    ax.set_title("force at ZFA's read instants")
     ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(Path(plot_dir) / "force_points.png", dpi=120)

@@ -1,4 +1,4 @@
-/// Nothing lost (issue 7): a run killed with SIGKILL and resumed from its newest checkpoint, and
+/// Nothing lost: a run killed with SIGKILL and resumed from its newest checkpoint, and
 /// a run stopped by SIGINT and resumed, give the bit-identical bodies.csv and fields.h5 of an
 /// uninterrupted run; a checkpoint file is never left half-written.
 #include <gtest/gtest.h>

@@ -87,7 +87,7 @@ INSTANTIATE_TEST_SUITE_P(Files, CliBadCase, testing::ValuesIn(listBadCaseFiles(S
 }  // namespace
 }  // namespace slamsph::test
 
-// `slamsph check` warns when c0 is below 10× the expected flow speed (issue 7); the dam break
+// `slamsph check` warns when c0 is below 10× the expected flow speed; the dam break
 // column of 0.5 m falls at up to √(2g·0.5) = 3.1 m/s, so c0 = 20 m/s is too slow, 31.3 is not.
 TEST(CliCheck, WarnsWhenTheSoundSpeedIsTooLow) {
   const std::string base = std::string(SLAMSPH_BIN) + " check " + SLAMSPH_SOURCE_DIR +

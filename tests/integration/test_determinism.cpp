@@ -1,4 +1,4 @@
-/// Determinism (issue 2, item 8): 1 and 2 threads give bit-identical fields.h5 datasets.
+/// Determinism: 1 and 2 threads give bit-identical fields.h5 datasets.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

@@ -1,4 +1,4 @@
-/// Hydrostatic tank (issue 2, item 6): after 1 s, p(d) = ρ0·g·d within 3% below the first
+/// Hydrostatic tank: after 1 s, p(d) = ρ0·g·d within 3% below the first
 /// three layers, max speed < 1% of √(gH), no particle has left, mass exactly conserved.
 #include <gtest/gtest.h>
 

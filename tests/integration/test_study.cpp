@@ -1,5 +1,5 @@
 /// @file test_study.cpp
-/// `slamsph study STUDY.toml` (issue 5): a 2×2 grid of coarse dam breaks gives study.csv in
+/// `slamsph study STUDY.toml`: a 2×2 grid of coarse dam breaks gives study.csv in
 /// grid order with the particle counts `slamsph check` reports; a second study skips every
 /// completed run; a metrics command's numbers become columns and a failed run is recorded;
 /// SIGINT stops the runs with checkpoints and the next study resumes them; bad study files exit

@@ -1,4 +1,4 @@
-/// A fixed, fully submerged body in still water (issue 3, item 2): F_y = ρ·g·A within 3% from
+/// A fixed, fully submerged body in still water: F_y = ρ·g·A within 3% from
 /// the pressure-integration estimate (41) and from the ghost-exchange estimate.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-/// Dam break surge front against Martin & Moyce (1952), issue 2 item 7.
+/// Dam break surge front against Martin & Moyce (1952).
 ///
 /// Martin & Moyce give no absolute release time: their records are aligned with one another
 /// at a front station (see the headers of tests/data/martin_moyce_1952_surge_front*.csv).

@@ -1,4 +1,4 @@
-/// Free wedge drops coupled through DART (issue 4, items 4 and 5), at CI resolution.
+/// Free wedge drops coupled through DART, at CI resolution.
 #include <gtest/gtest.h>
 
 #include "tests/common/CsvTable.hpp"

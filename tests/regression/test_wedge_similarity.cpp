@@ -1,5 +1,5 @@
-/// Constant-velocity 30° wedge against the similarity solution of Zhao & Faltinsen (1993)
-/// (issue 3, item 3): vertical force coefficient F/(ρV³t) = 13.8 within 10% at CI resolution,
+/// Constant-velocity 30° wedge against the similarity solution of Zhao & Faltinsen (1993):
+/// vertical force coefficient F/(ρV³t) = 13.8 within 10% at CI resolution,
 /// from both load estimates (pressure integration (41) and ghost momentum exchange).
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-/// Zhao, Faltinsen & Aarsnes (1996) 30° section on its measured drop velocity, issue 3 item 4:
+/// Zhao, Faltinsen & Aarsnes (1996) 30° section on its measured drop velocity:
 /// the vertical force per metre against ZFA's nonlinear 2-D computation for t < 15 ms, and
 /// against the momentum-theory force on the same V(t) (an independent reference that does not
 /// depend on reading ZFA's curve off a scan). The same check as tools/zhao_compare.py, at CI

@@ -1,4 +1,4 @@
-/// Hard cases stay stable (issue 7): a flat impact, jets leaving the domain, a fall past the
+/// Hard cases stay stable: a flat impact, jets leaving the domain, a fall past the
 /// knuckles, a long hydrostatic run on the graded layout and a body carried close to the tank
 /// bottom (cases/stability/*.toml, coarse enough for CI). Each run must complete, stay finite,
 /// keep its density in a band, keep every particle out of the hulls and inside the tank,

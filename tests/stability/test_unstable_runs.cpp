@@ -1,4 +1,4 @@
-/// Unstable runs stop cleanly (issue 7): a CFL constant far too large and a sound speed far too
+/// Unstable runs stop cleanly: a CFL constant far too large and a sound speed far too
 /// small for the speeds reached each stop the run with exit status 3, a run.json marked failed
 /// whose message names the step, the time and the cause, and the last good state kept (as
 /// last_good.h5 and as the last snapshot of fields.h5), finite and inside the density band.

@@ -1,4 +1,4 @@
-/// Free fall without fluid through DART and the coupled RK3 (issue 4, item 1):
+/// Free fall without fluid through DART and the coupled RK3:
 /// y(t) = y0 + v0·t − g·t²/2 to 1e-12 relative, in 1 DOF and in 3 DOF; and the coupled
 /// integrator's order on a body with a spring-like imposed load is covered by the stepper test.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-/// Ghost completeness (issue 2, item 3): the Shepard sum over fluid and ghosts is 1 ± 0.02 at
+/// Ghost completeness: the Shepard sum over fluid and ghosts is 1 ± 0.02 at
 /// every particle within 2h of a wall, corners included.
 #include <gtest/gtest.h>
 

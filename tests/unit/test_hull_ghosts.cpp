@@ -1,4 +1,4 @@
-/// Ghosts on a moving hull (issue 3): free-slip mirroring (28)-(31) with the wall velocity
+/// Ghosts on a moving hull: free-slip mirroring (28)-(31) with the wall velocity
 /// V_M = V_G + ω × (M − G); convex and concave corners; kernel completeness.
 #include <gtest/gtest.h>
 
@@ -53,7 +53,7 @@ TEST(HullGhosts, ShepardCompleteAlongEdgesOfABox) {
     const double dx = std::abs(p.x[i]) - a, dy = std::abs(p.y[i]) - a;
     const double dist = std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
     if (dist < 2 * h) {
-      EXPECT_NEAR(s[i], 1.0, 0.02) << p.x[i] << ", " << p.y[i];  // issue 2's ghost bound
+      EXPECT_NEAR(s[i], 1.0, 0.02) << p.x[i] << ", " << p.y[i];  // the ghost completeness bound
       ++checked;
     }
   }

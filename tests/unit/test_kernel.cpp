@@ -1,4 +1,4 @@
-/// Kernel properties (issue 2, item 1): normalisation, zero mean gradient, gradient = dW/dr.
+/// Kernel properties: normalisation, zero mean gradient, gradient = dW/dr.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-/// Total momentum of a variable-h cloud is conserved to round-off (issue 2, item 5).
+/// Total momentum of a variable-h cloud is conserved to round-off.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-/// The Verlet list equals a brute-force O(N²) search (issue 2, item 2).
+/// The Verlet list equals a brute-force O(N²) search.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,6 @@
 /// The vectorised pair loop gives the rates of a plain O(N²) evaluation of Oger et al. 2006
-/// (18), (26), (14) and the Molteni-Colagrossi density diffusion (issue 6: faster, not different).
+/// (18), (26), (14) and the Molteni-Colagrossi density diffusion (a faster loop must give the
+/// same rates).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-/// The RK3 stage code is third order (issue 2, item 4).
+/// The RK3 stage code is third order.
 #include <gtest/gtest.h>
 
 #include <cmath>
