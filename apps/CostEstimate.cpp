@@ -16,6 +16,7 @@
 #include "apps/CaseError.hpp"
 #include "apps/Simulation.hpp"
 #include "bodies/RigidPose.hpp"
+#include "coupling/CoupledSystem.hpp"
 #include "coupling/ImposedMotion.hpp"
 #include "fluid/GradedLayout.hpp"
 #include "fluid/Rk3Ssp.hpp"
@@ -144,10 +145,7 @@ double skippedTime(const CaseConfig& cfg) {
     any_free = true;
     const double gap = lowestPoint(body) - (surfaceHeight(cfg) + 2.0 * cfg.fluid.h0_m);
     if (gap <= 0.0) return 0.0;
-    const double g = gravityOf(cfg);
-    const double vy = body.vy_ms;
-    skip = std::min(skip, g > 0.0 ? (vy + std::sqrt(vy * vy + 2.0 * g * gap)) / g
-                                  : (vy < 0.0 ? -gap / vy : cfg.time.end_s));
+    skip = std::min(skip, coupling::fallTime(gap, body.vy_ms, gravityOf(cfg)));
   }
   return any_free && std::isfinite(skip) ? std::min(skip, cfg.time.end_s) : 0.0;
 }

@@ -120,13 +120,14 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     return runLoop(opt);
   } catch (const std::exception& error) {
     if (!report_) throw;  // before the run began: nothing of it to keep
-    // An output could not be written (disk full, quota, file-size limit, I/O error). A
-    // checkpoint is written to checkpoint.h5.tmp and renamed, so the last one stays whole.
+    // What stops the loop here is an output that could not be written (disk full, quota,
+    // file-size limit, I/O error; the writers' messages name the file), or any other error.
+    // A checkpoint is written to checkpoint.h5.tmp and renamed, so the last one stays whole.
     const std::filesystem::path out(opt.out_dir);
     std::error_code ignored;
     std::filesystem::remove(out / "checkpoint.h5.tmp", ignored);
     std::ostringstream msg;
-    msg << "writing the outputs failed at step " << report_->figures().steps
+    msg << "the run stopped at step " << report_->figures().steps
         << ", t = " << report_->figures().simulated_time_s << " s: " << error.what() << "; ";
     if (last_checkpoint_t_ >= 0.0) {
       msg << "the last checkpoint (t = " << last_checkpoint_t_ << " s) in "

@@ -45,7 +45,8 @@ class Simulation {
   RunOutcome run(const RunOptions& opt);
   /// Why the last run() ended as it did (run.json's message; "" before a run).
   std::string message() const;
-  /// True when the last run() failed because an output could not be written.
+  /// True when the last run() was stopped by an error thrown from its loop (an output that
+  /// could not be written, in practice).
   bool outputFailed() const { return output_failed_; }
   /// The signal that interrupted the last run() (SIGINT or SIGTERM), or 0.
   int interruptSignal() const { return interrupt_signal_; }

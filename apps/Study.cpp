@@ -50,17 +50,6 @@ std::string lastLine(const std::string& path) {
   return last;
 }
 
-/// The "status" of the run.json in `dir` ("" when absent or unreadable).
-std::string runStatus(const std::string& dir) {
-  try {
-    const FlatJson json = readFlatJson((fs::path(dir) / "run.json").string());
-    const auto found = json.strings.find("status");
-    return found == json.strings.end() ? "" : found->second;
-  } catch (const std::exception&) {
-    return "";
-  }
-}
-
 /// The "message" of the run.json in `dir` (why a run failed; "" when absent or unreadable).
 std::string runMessage(const std::string& dir) {
   try {
@@ -141,7 +130,7 @@ RunAction Study::planFolder(const StudyVariant& variant) const {
                          "folder or give the study another study.out_dir"});
   }
   if (!has_run) return RunAction::Run;
-  const std::string status = runStatus(dir.string());
+  const std::string status = rowFromFolder(dir.string()).status;
   if (status == "completed") return RunAction::Skip;
   const bool stopped = status == "interrupted" || status == "running";
   if (stopped && fs::exists(dir / "checkpoint.h5", error) &&

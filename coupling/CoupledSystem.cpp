@@ -43,13 +43,15 @@ double CoupledSystem::ballisticDuration(double surface_y, double clearance, doub
       lowest = std::min(lowest, pose.toWorld(v).y);
     const double gap = lowest - (surface_y + clearance);
     if (gap <= 0.0) return 0.0;
-    // Lowest point: gap + v_y·T − g·T²/2 = 0 (v_y < 0 downwards), the positive root.
-    const double vy = b.state.vy;
-    const double T = g > 0.0 ? (vy + std::sqrt(vy * vy + 2.0 * g * gap)) / g
-                             : (vy < 0.0 ? -gap / vy : std::numeric_limits<double>::infinity());
-    t_skip = std::min(t_skip, T);
+    t_skip = std::min(t_skip, fallTime(gap, b.state.vy, g));
   }
   return (any_free && std::isfinite(t_skip)) ? t_skip : 0.0;
+}
+
+double fallTime(double gap, double vy, double g) {
+  // gap + v_y·T − g·T²/2 = 0 (v_y < 0 downwards), the positive root.
+  return g > 0.0 ? (vy + std::sqrt(vy * vy + 2.0 * g * gap)) / g
+                 : (vy < 0.0 ? -gap / vy : std::numeric_limits<double>::infinity());
 }
 
 double CoupledSystem::ballisticStart(double surface_y, double clearance, double g) {

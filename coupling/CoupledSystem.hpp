@@ -100,4 +100,8 @@ class CoupledSystem {
   CouplingParams prm_;
 };
 
+/// Time for a point `gap` above a level to reach it in free fall from vertical velocity `vy`
+/// (up positive) under gravity `g` (0: at constant velocity; infinite when it never does) [s].
+double fallTime(double gap, double vy, double g);
+
 }  // namespace slamsph::coupling

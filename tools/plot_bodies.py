@@ -73,10 +73,7 @@ def similarity_cv(deadrise_deg):
         header, d = read_table(REFERENCE_DIR / SIMILARITY_CSV)
         return float(d[0, header.index("Cv")])
     # Not every angle has every column: empty cells are read as missing.
-    rows = [ln.split(",") for ln in (REFERENCE_DIR / SIMILARITY_WEDGES_CSV).read_text().splitlines()
-            if ln.strip() and not ln.startswith("#")]
-    header = rows[0]
-    table = np.array([[float(c) if c.strip() else np.nan for c in r] for r in rows[1:]])
+    header, table = read_table(REFERENCE_DIR / SIMILARITY_WEDGES_CSV, allow_missing=True)
     beta, cv = table[:, header.index("beta_deg")], table[:, header.index("Cv")]
     keep = np.isfinite(cv)
     beta, cv = beta[keep], cv[keep]

@@ -68,16 +68,13 @@ def fields_path(out_dir):
     return path
 
 
-SNAPSHOT_DATASETS = FIELD_NAMES  # every snapshot has them all
-
-
 def snapshot_defect(group):
     """What makes an HDF5 group an incomplete snapshot, as a writer cut short (killed, disk
-    full) leaves it: None when it has time_s and all of SNAPSHOT_DATASETS, of one length."""
+    full) leaves it: None when it has time_s and all of FIELD_NAMES, of one length."""
     if "time_s" not in group.attrs:
         return "no attribute time_s"
     sizes = set()
-    for key in SNAPSHOT_DATASETS:
+    for key in FIELD_NAMES:
         if key not in group:
             return f"no dataset '{key}'"
         sizes.add(group[key].shape)

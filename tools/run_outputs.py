@@ -32,8 +32,9 @@ class InputError(Exception):
     """A missing or malformed input file (reported to the user, exit status 2)."""
 
 
-def read_table(path):
-    """(header list, 2-D float array) of a CSV with one header line; `#` lines skipped."""
+def read_table(path, allow_missing=False):
+    """(header list, 2-D float array) of a CSV with one header line; `#` lines skipped. With
+    `allow_missing`, an empty cell is read as NaN (a table where not every row has every column)."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"missing file: {path}")
@@ -42,7 +43,8 @@ def read_table(path):
         raise InputError(f"{path}: empty")
     header = [h.strip() for h in lines[0].split(",")]
     try:
-        rows = [[float(v) for v in ln.split(",")] for ln in lines[1:]]
+        rows = [[float("nan") if allow_missing and not v.strip() else float(v)
+                 for v in ln.split(",")] for ln in lines[1:]]
     except ValueError as err:
         raise InputError(f"{path}: non-numeric value ({err})") from err
     if any(len(r) != len(header) for r in rows):

@@ -244,7 +244,7 @@ TEST(UserMistakes, FullDiskStopsTheRunAndKeepsTheLastCheckpoint) {
                              "--set", "output.checkpoint_every_s=0.005"},
                             dir, 1500);
   EXPECT_EQ(r.exit_status, 3) << r.output;
-  EXPECT_TRUE(contains(r.output, "writing the outputs failed at step")) << r.output;
+  EXPECT_TRUE(contains(r.output, "the run stopped at step")) << r.output;
   EXPECT_TRUE(contains(r.output, (out / "fields.h5").string())) << r.output;
   EXPECT_TRUE(contains(r.output, "is whole: make room, then continue with slamsph run --resume"))
       << r.output;
