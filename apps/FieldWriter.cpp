@@ -24,6 +24,7 @@ using h5::createFile;
 using h5::Handle;
 using h5::openFile;
 using h5::ScopedErrorSilence;
+using h5::untimedCreation;
 using h5::writeStringAttribute;
 
 /// "snap_000003" for "/snap_000003" or "snap_000003".
@@ -125,8 +126,9 @@ struct DatasetSpec {
 void writeDataset(hid_t group, std::size_t n, const DatasetSpec& spec, const std::string& what) {
   const hsize_t dims = n;
   Handle space = checked(H5Screate_simple(1, &dims, nullptr), H5Sclose, what);
+  Handle dcpl = untimedCreation(H5P_DATASET_CREATE, what);
   Handle dset = checked(H5Dcreate2(group, spec.name, spec.file_type, space.get(), H5P_DEFAULT,
-                                   H5P_DEFAULT, H5P_DEFAULT),
+                                   dcpl.get(), H5P_DEFAULT),
                         H5Dclose, what + "/" + spec.name);
   if (n > 0) {
     checkStatus(H5Dwrite(dset.get(), spec.mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, spec.data),
@@ -273,9 +275,9 @@ void FieldWriter::write(double time_s, const FieldView& v) {
     ScopedErrorSilence silence;
     const std::string what = "cannot write " + h5_path_ + ":/" + entry.group;
     Handle file = openFile(h5_path_, true);
-    Handle group =
-        checked(H5Gcreate2(file.get(), entry.group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                H5Gclose, what);
+    Handle group = checked(H5Gcreate2(file.get(), entry.group.c_str(), H5P_DEFAULT,
+                                      untimedCreation(H5P_GROUP_CREATE, what).get(), H5P_DEFAULT),
+                           H5Gclose, what);
     {
       Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, what);
       Handle attr = checked(

@@ -108,13 +108,20 @@ double readDoubleAttribute(hid_t object, const char* name, const std::string& wh
   return value;
 }
 
+Handle untimedCreation(hid_t cls, const std::string& what) {
+  Handle plist = checked(H5Pcreate(cls), H5Pclose, what);
+  checkStatus(H5Pset_obj_track_times(plist.get(), false), what);
+  return plist;
+}
+
 void writeDoubles(hid_t parent, const char* name, std::span<const double> data, std::size_t cols,
                   const std::string& what) {
   cols = std::max<std::size_t>(cols, 1);
   const hsize_t dims[2] = {data.size() / cols, cols};
   Handle space = checked(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose, what);
+  Handle dcpl = untimedCreation(H5P_DATASET_CREATE, what);
   Handle dset = checked(
-      H5Dcreate2(parent, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      H5Dcreate2(parent, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
       H5Dclose, what + "/" + name);
   if (!data.empty()) {
     checkStatus(H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
@@ -126,8 +133,9 @@ void writeInt64s(hid_t parent, const char* name, std::span<const std::int64_t> d
                  const std::string& what) {
   const hsize_t dims = data.size();
   Handle space = checked(H5Screate_simple(1, &dims, nullptr), H5Sclose, what);
+  Handle dcpl = untimedCreation(H5P_DATASET_CREATE, what);
   Handle dset = checked(
-      H5Dcreate2(parent, name, H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      H5Dcreate2(parent, name, H5T_STD_I64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
       H5Dclose, what + "/" + name);
   if (!data.empty()) {
     checkStatus(H5Dwrite(dset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),

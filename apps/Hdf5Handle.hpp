@@ -76,6 +76,10 @@ void writeDoubleAttribute(hid_t object, const char* name, double value, const st
 double readDoubleAttribute(hid_t object, const char* name, const std::string& what);
 
 /// Writes the float64 dataset `name` under `parent` with dimensions rows × cols (cols = 1: one
+/// An object-creation property list of class `cls` (H5P_DATASET_CREATE, H5P_GROUP_CREATE)
+/// without modification times: the same data then gives a byte-identical file.
+Handle untimedCreation(hid_t cls, const std::string& what);
+
 /// dimension); `data` holds rows·cols values in row-major order.
 void writeDoubles(hid_t parent, const char* name, std::span<const double> data, std::size_t cols,
                   const std::string& what);

@@ -5,8 +5,11 @@
 #include <limits>
 
 #include "fluid/CubicSplineKernel.hpp"
+#include "fluid/GhostForceEvaluator.hpp"
 #include "fluid/PairLoop.hpp"
-#include "fluid/WcsphEvaluator.hpp"
+#include "fluid/RateEvaluator.hpp"
+#include "fluid/ShepardEvaluator.hpp"
+#include "fluid/terms/TermSet.hpp"
 
 namespace slamsph::fluid {
 
@@ -228,14 +231,6 @@ void FluidSolver::saveState() {
   rho0_.assign(ps_.rho.begin(), ps_.rho.begin() + n);
 }
 
-namespace {
-template <bool kVisc, bool kDiff>
-void runRates(const NeighbourList& nl, std::size_t n, const WcsphInputs& in,
-              const WcsphRates& out) {
-  forEachPairSimd(nl, n, WcsphEvaluator<kVisc, kDiff>{in, out});
-}
-}  // namespace
-
 void FluidSolver::evaluateRates(double /*t*/) {
   prepare(false);
   const std::size_t n = ps_.fluidCount();
@@ -253,32 +248,18 @@ void FluidSolver::evaluateRates(double /*t*/) {
                 ps_.h[k], inv_h,      ps_.m[k],           ps_.p[k] * inv_rho * inv_rho,
                 ps_.c[k], ps_.rho[k], ps_.m[k] * inv_rho, CubicSplineKernel::gradScale(inv_h)};
   }
-  const WcsphInputs in{ps_.x.data(),
-                       ps_.y.data(),
-                       ps_.vx.data(),
-                       ps_.vy.data(),
-                       ps_.rho.data(),
-                       ps_.p.data(),
-                       ps_.c.data(),
-                       ps_.h.data(),
-                       ps_.m.data(),
-                       prm_.alpha,
-                       prm_.delta * prm_.eos.c0,
-                       prm_.gravity,
-                       rows_.data()};
-  const WcsphRates out{drho_.data(), ax_.data(), ay_.data()};
-  const bool visc = prm_.alpha > 0.0, diff = prm_.delta > 0.0;
-  if (visc && diff)
-    runRates<true, true>(nl_, n, in, out);
-  else if (visc)
-    runRates<true, false>(nl_, n, in, out);
-  else if (diff)
-    runRates<false, true>(nl_, n, in, out);
-  else
-    runRates<false, false>(nl_, n, in, out);
+  const RateInputs in{rows_.data(), termCoefficients(), prm_.gravity};
+  const RateOutputs out{drho_.data(), ax_.data(), ay_.data()};
+  terms::withEnabledTerms(in.k, [&](auto set) {
+    forEachPairSimd(nl_, n, RateEvaluator<decltype(set)>{in, out});
+  });
   ++counters_.rate_evaluations;
   counters_.particle_evaluations += static_cast<double>(n);
   counters_.pair_entries += static_cast<double>(nl_.entries());
+}
+
+terms::TermCoefficients FluidSolver::termCoefficients() const {
+  return {prm_.alpha, prm_.delta * prm_.eos.c0};
 }
 
 void FluidSolver::stageUpdate(double a, double b, double dt) {
@@ -318,9 +299,14 @@ HullWrench FluidSolver::ghostExchangeWrench(int k) {
   prepare(false);
   const std::size_t n = ps_.fluidCount();
   std::vector<double> fx(n), fy(n);
-  const WcsphInputs in{ps_.x.data(), ps_.y.data(), ps_.vx.data(), ps_.vy.data(), ps_.rho.data(),
-                       ps_.p.data(), ps_.c.data(), ps_.h.data(),  ps_.m.data(),  prm_.alpha};
-  forEachPair(nl_, n, GhostForceEvaluator{in, ghost_hull_.data(), n, k, fx.data(), fy.data()});
+  const ParticleArrays in{ps_.x.data(), ps_.y.data(), ps_.vx.data(), ps_.vy.data(), ps_.rho.data(),
+                          ps_.p.data(), ps_.c.data(), ps_.h.data(),  ps_.m.data()};
+  const terms::TermCoefficients coef = termCoefficients();
+  terms::withEnabledTerms(coef, [&](auto set) {
+    forEachPair(nl_, n,
+                GhostForceEvaluator<decltype(set)>{in, coef, ghost_hull_.data(), n, k, fx.data(),
+                                                   fy.data()});
+  });
   const bodies::Pose2& g = walls_.hullMotion(k).pose;
   HullWrench w;
   for (std::size_t i = 0; i < n; ++i) {

@@ -9,9 +9,9 @@
 #include "fluid/GhostBuilder.hpp"
 #include "fluid/NeighbourList.hpp"
 #include "fluid/ParticleSet.hpp"
+#include "fluid/RateEvaluator.hpp"
 #include "fluid/TaitEos.hpp"
 #include "fluid/WallSet.hpp"
-#include "fluid/WcsphEvaluator.hpp"
 
 namespace slamsph::fluid {
 
@@ -136,6 +136,7 @@ class FluidSolver {
 
  private:
   void updatePressure();
+  terms::TermCoefficients termCoefficients() const;
   /// Wall push-out, pressures, ghost refresh and a list rebuild when due; `step_start` at the
   /// start of a step (the ghost shares are updated, rows may be reordered), false at a stage.
   void prepare(bool step_start);

@@ -13,7 +13,7 @@
 
 namespace slamsph::fluid {
 
-/// Three pair sums of one row (WcsphEvaluator: dρ/dt, a_x, a_y).
+/// Three pair sums of one row (RateEvaluator: dρ/dt, a_x, a_y).
 struct PairSums {
   double s0 = 0.0;  ///< first sum
   double s1 = 0.0;  ///< second sum
