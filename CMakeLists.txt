@@ -50,17 +50,8 @@ else()
   target_link_libraries(slamsph_coupling INTERFACE slamsph_fluid slamsph_bodies)
 endif()
 
-# app: case loading, output, the simulation driver; main.cpp is the CLI.
-file(GLOB SLAMSPH_APP_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
-list(REMOVE_ITEM SLAMSPH_APP_SRC ${CMAKE_SOURCE_DIR}/apps/main.cpp)
-add_library(slamsph_app STATIC ${SLAMSPH_APP_SRC})
-target_include_directories(slamsph_app PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(slamsph_app PUBLIC slamsph_coupling slamsph_fluid slamsph_bodies
-                      tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES})
-target_compile_definitions(slamsph_app PUBLIC SLAMSPH_VERSION="${PROJECT_VERSION}")
-
-add_executable(slamsph ${CMAKE_SOURCE_DIR}/apps/main.cpp)
-target_link_libraries(slamsph PRIVATE slamsph_app)
+# apps/: case, scene, io, run, study, and the CLI (apps/CMakeLists.txt).
+add_subdirectory(apps)
 
 enable_testing()
 add_subdirectory(tests)

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "apps/CaseError.hpp"
-#include "apps/CaseLoader.hpp"
-#include "apps/CostEstimate.hpp"
-#include "apps/RunFolder.hpp"
-#include "apps/Simulation.hpp"
-#include "apps/Study.hpp"
-#include "apps/ThreadWaitPolicy.hpp"
-#include "apps/Version.hpp"
+#include "apps/case/CaseError.hpp"
+#include "apps/case/CaseLoader.hpp"
+#include "apps/io/Version.hpp"
+#include "apps/run/CostEstimate.hpp"
+#include "apps/run/RunFolder.hpp"
+#include "apps/run/Simulation.hpp"
+#include "apps/run/ThreadWaitPolicy.hpp"
+#include "apps/study/Study.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "apps/CaseConfig.hpp"
+#include "apps/case/CaseConfig.hpp"
 
 namespace slamsph::test {
 

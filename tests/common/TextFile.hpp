@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "apps/TextUtil.hpp"
+#include "apps/io/TextUtil.hpp"
 
 namespace slamsph::test {
 

@@ -26,8 +26,8 @@
 #include <system_error>
 #include <vector>
 
-#include "apps/CaseError.hpp"
-#include "apps/CaseLoader.hpp"
+#include "apps/case/CaseError.hpp"
+#include "apps/case/CaseLoader.hpp"
 
 namespace {
 

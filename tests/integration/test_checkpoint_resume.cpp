@@ -15,8 +15,8 @@
 #include <thread>
 #include <vector>
 
-#include "apps/Checkpoint.hpp"
-#include "apps/FieldWriter.hpp"
+#include "apps/io/Checkpoint.hpp"
+#include "apps/io/FieldWriter.hpp"
 #include "tests/common/TextFile.hpp"
 
 extern char** environ;

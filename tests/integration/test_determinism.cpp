@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "apps/FieldWriter.hpp"
+#include "apps/io/FieldWriter.hpp"
 
 namespace {
 std::string runCase(int threads, const std::string& name) {

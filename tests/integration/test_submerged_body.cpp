@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "apps/CaseLoader.hpp"
-#include "apps/Simulation.hpp"
+#include "apps/case/CaseLoader.hpp"
+#include "apps/run/Simulation.hpp"
 #include "bodies/MassProperties.hpp"
 #include "fluid/Rk3Ssp.hpp"
 

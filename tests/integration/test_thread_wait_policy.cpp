@@ -1,5 +1,5 @@
 /// @file test_thread_wait_policy.cpp
-/// `slamsph` gives libgomp a short spin (GOMP_SPINCOUNT, apps/ThreadWaitPolicy.hpp) when the
+/// `slamsph` gives libgomp a short spin (GOMP_SPINCOUNT, apps/run/ThreadWaitPolicy.hpp) when the
 /// user has set no wait policy, and leaves a policy the user set alone: read off the running
 /// process's environment (/proc/PID/environ, which shows the environment after its re-exec).
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "apps/ThreadWaitPolicy.hpp"
+#include "apps/run/ThreadWaitPolicy.hpp"
 
 namespace {
 

@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-#include "apps/Checkpoint.hpp"
+#include "apps/io/Checkpoint.hpp"
 #include "tests/common/TextFile.hpp"
 
 namespace {

@@ -24,8 +24,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "apps/CaseLoader.hpp"
-#include "apps/SceneBuilder.hpp"
+#include "apps/case/CaseLoader.hpp"
+#include "apps/scene/SceneBuilder.hpp"
 #include "fluid/Rk3Ssp.hpp"
 #include "tests/common/CsvTable.hpp"
 

@@ -9,9 +9,9 @@
 #include <map>
 #include <sstream>
 
-#include "apps/BodyBuilder.hpp"
-#include "apps/CaseLoader.hpp"
-#include "apps/Simulation.hpp"
+#include "apps/case/BodyGeometry.hpp"
+#include "apps/case/CaseLoader.hpp"
+#include "apps/run/Simulation.hpp"
 
 using namespace slamsph;
 

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "apps/CaseLoader.hpp"
-#include "apps/Simulation.hpp"
+#include "apps/case/CaseLoader.hpp"
+#include "apps/run/Simulation.hpp"
 #include "fluid/Rk3Ssp.hpp"
 
 using namespace slamsph;

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "apps/CaseLoader.hpp"
-#include "apps/Simulation.hpp"
+#include "apps/case/CaseLoader.hpp"
+#include "apps/run/Simulation.hpp"
 #include "fluid/Rk3Ssp.hpp"
 #include "tests/common/CsvTable.hpp"
 

@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "apps/CaseConfig.hpp"
-#include "apps/CaseLoader.hpp"
-#include "apps/FieldWriter.hpp"
+#include "apps/case/CaseConfig.hpp"
+#include "apps/case/CaseLoader.hpp"
+#include "apps/io/FieldWriter.hpp"
 #include "bodies/HullPolygon.hpp"
 #include "bodies/HullShapes.hpp"
 #include "bodies/MassProperties.hpp"

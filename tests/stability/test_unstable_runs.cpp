@@ -12,8 +12,8 @@
 #include <sstream>
 #include <string>
 
-#include "apps/Checkpoint.hpp"
-#include "apps/FieldWriter.hpp"
+#include "apps/io/Checkpoint.hpp"
+#include "apps/io/FieldWriter.hpp"
 #include "tests/common/TextFile.hpp"
 
 using slamsph::test::readText;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "apps/CaseLoader.hpp"
+#include "apps/case/CaseLoader.hpp"
 #include "tests/common/CaseComparison.hpp"
 
 namespace slamsph::app {

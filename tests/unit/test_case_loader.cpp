@@ -10,7 +10,7 @@
 
 #include <toml++/toml.h>
 
-#include "apps/CaseLoader.hpp"
+#include "apps/case/CaseLoader.hpp"
 #include "tests/common/BadCaseFiles.hpp"
 #include "tests/common/CaseComparison.hpp"
 

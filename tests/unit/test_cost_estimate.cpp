@@ -1,5 +1,5 @@
 /// @file test_cost_estimate.cpp
-/// The cost estimate of a case (apps/CostEstimate.hpp) against what measured runs took: the
+/// The cost estimate of a case (apps/run/CostEstimate.hpp) against what measured runs took: the
 /// paper-resolution runs of docs/validation (their run.json, 2 threads on the project's 2-core
 /// machine), and against the particles the scene builder makes.
 #include <gtest/gtest.h>
@@ -7,10 +7,10 @@
 #include <cmath>
 #include <string>
 
-#include "apps/CaseLoader.hpp"
-#include "apps/CostEstimate.hpp"
-#include "apps/SceneBuilder.hpp"
-#include "apps/StudyJson.hpp"
+#include "apps/case/CaseLoader.hpp"
+#include "apps/io/FlatJson.hpp"
+#include "apps/run/CostEstimate.hpp"
+#include "apps/scene/SceneBuilder.hpp"
 
 namespace slamsph::app {
 namespace {

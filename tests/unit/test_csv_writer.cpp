@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "apps/CsvWriter.hpp"
+#include "apps/io/CsvWriter.hpp"
 
 namespace fs = std::filesystem;
 using slamsph::app::CsvWriter;

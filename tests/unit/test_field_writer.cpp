@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "apps/FieldWriter.hpp"
+#include "apps/io/FieldWriter.hpp"
 #include "tests/common/TextFile.hpp"
 
 namespace fs = std::filesystem;

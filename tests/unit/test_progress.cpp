@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-#include "apps/TerminalProgress.hpp"
+#include "apps/run/TerminalProgress.hpp"
 
 using slamsph::app::ProgressInfo;
 using slamsph::app::ProgressOptions;

@@ -1,6 +1,6 @@
 /// @file test_run_report.cpp
 /// run.json: valid JSON (checked by Python's parser), exact round trip of strings and numbers
-/// through apps/StudyJson, the reader that `slamsph study` uses on it.
+/// through apps/io/FlatJson, the reader that `slamsph study` uses on it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,9 +12,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "apps/RunReport.hpp"
-#include "apps/StudyJson.hpp"
-#include "apps/Version.hpp"
+#include "apps/io/FlatJson.hpp"
+#include "apps/io/RunReport.hpp"
+#include "apps/io/Version.hpp"
 
 namespace fs = std::filesystem;
 using slamsph::app::readFlatJson;

@@ -1,9 +1,0 @@
-/// @file Version.cpp
-/// Version string of the build.
-#include "apps/Version.hpp"
-
-namespace slamsph::app {
-const char* versionString() {
-  return SLAMSPH_VERSION;
-}
-}  // namespace slamsph::app

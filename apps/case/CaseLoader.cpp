@@ -1,0 +1,469 @@
+/// @file CaseLoader.cpp
+/// Case-file reading: one function per table, each range check next to its key (writing:
+/// CaseWriter.cpp).
+#include "apps/case/CaseLoader.hpp"
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+#include <type_traits>
+
+#include <toml++/toml.h>
+
+#include "apps/case/CaseOverrides.hpp"
+#include "apps/case/CaseValidation.hpp"
+#include "apps/case/CaseWriter.hpp"
+#include "apps/case/TableReader.hpp"
+
+namespace slamsph::app {
+namespace {
+
+/// "a number > NAME = VALUE": the expectation of a bound that another key sets.
+std::string above(std::string_view name, double value) {
+  return "a number > " + std::string(name) + " = " + formatTomlNumber(value);
+}
+
+// ---- range-checked reads ---------------------------------------------------------------------
+
+template <class T>
+constexpr const char* kindOf() {
+  return std::is_integral_v<T> ? "an integer" : "a number";
+}
+
+template <class T>
+void readPositive(TableReader& reader, std::string_view key, T& out) {
+  if (reader.read(key, out)) reader.expect(out > T{0}, key, std::string(kindOf<T>()) + " > 0");
+}
+
+template <class T>
+void readNonNegative(TableReader& reader, std::string_view key, T& out) {
+  if (reader.read(key, out)) reader.expect(out >= T{0}, key, std::string(kindOf<T>()) + " >= 0");
+}
+
+void readName(TableReader& reader, std::string& name) {
+  if (!reader.read("name", name)) return;
+  const bool usable = !name.empty() && name != "." && name != ".." &&
+                      name.find_first_of("/\\") == std::string::npos;
+  reader.expect(usable, "name",
+                "a non-empty name without '/' or '\\' (it names the output folder)");
+}
+
+// ---- tables ------------------------------------------------------------------------------------
+
+FluidBlockConfig readBlock(TableReader reader) {
+  FluidBlockConfig block;
+  reader.read("x_min_m", block.x_min_m);
+  reader.read("x_max_m", block.x_max_m);
+  reader.read("y_min_m", block.y_min_m);
+  reader.read("y_max_m", block.y_max_m);
+  reader.finish();
+  reader.expect(block.x_max_m > block.x_min_m, "x_max_m", above("x_min_m", block.x_min_m));
+  reader.expect(block.y_max_m > block.y_min_m, "y_max_m", above("y_min_m", block.y_min_m));
+  return block;
+}
+
+FluidConfig readFluid(TableReader reader) {
+  FluidConfig fluid;
+  readPositive(reader, "rho0_kgm3", fluid.rho0_kgm3);
+  readPositive(reader, "c0_ms", fluid.c0_ms);
+  if (reader.read("gamma", fluid.gamma)) reader.expect(fluid.gamma > 1.0, "gamma", "a number > 1");
+  readNonNegative(reader, "p0_pa", fluid.p0_pa);
+  readPositive(reader, "h0_m", fluid.h0_m);
+  if (reader.read("h_over_dx", fluid.h_over_dx)) {
+    const bool ok = fluid.h_over_dx >= 1.0 && fluid.h_over_dx <= 3.0;
+    reader.expect(ok, "h_over_dx", "a number in [1, 3]");
+  }
+  reader.readEnum("layout", fluid.layout, layoutKindFromString, layoutKindNames());
+  if (reader.read("growth", fluid.growth)) {
+    reader.expect(fluid.growth >= 1.0 && fluid.growth <= 1.5, "growth", "a number in [1, 1.5]");
+  }
+  readNonNegative(reader, "refined_radius_m", fluid.refined_radius_m);
+  for (TableReader block : reader.tableArray("block"))
+    fluid.blocks.push_back(readBlock(block));
+  reader.finish();
+  return fluid;
+}
+
+/// Run after every table was read, so that a misspelt table name is reported first.
+void checkFluidLayout(const FluidConfig& fluid, const TableReader& reader) {
+  if (fluid.layout == LayoutKind::Blocks && fluid.blocks.empty()) {
+    reader.fail("layout", "layout \"blocks\" needs at least one [[fluid.block]] table");
+  }
+}
+
+PhysicsConfig readPhysics(TableReader reader) {
+  PhysicsConfig physics;
+  reader.read("gravity", physics.gravity);
+  readNonNegative(reader, "gravity_ms2", physics.gravity_ms2);
+  reader.read("artificial_viscosity", physics.artificial_viscosity);
+  readNonNegative(reader, "alpha", physics.alpha);
+  reader.readEnum("density_diffusion", physics.density_diffusion, densityDiffusionFromString,
+                  densityDiffusionNames());
+  readNonNegative(reader, "delta", physics.delta);
+  reader.readEnum("ghost_pressure", physics.ghost_pressure, ghostPressureRuleFromString,
+                  ghostPressureRuleNames());
+  reader.read("wall_push_out", physics.wall_push_out);
+  reader.finish();
+  return physics;
+}
+
+TankConfig readTank(TableReader reader) {
+  TankConfig tank;
+  reader.readEnum("shape", tank.shape, tankShapeFromString, tankShapeNames());
+  readPositive(reader, "width_m", tank.width_m);
+  readPositive(reader, "height_m", tank.height_m);
+  readPositive(reader, "radius_m", tank.radius_m);
+  reader.finish();
+  return tank;
+}
+
+DomainConfig readDomain(TableReader reader) {
+  DomainConfig domain;
+  constexpr std::array<std::string_view, 4> kLimits{"x_min_m", "x_max_m", "y_min_m", "y_max_m"};
+  const std::array<double*, 4> values{&domain.x_min_m, &domain.x_max_m, &domain.y_min_m,
+                                      &domain.y_max_m};
+  std::array<bool, 4> given{};
+  for (std::size_t i = 0; i < kLimits.size(); ++i)
+    given[i] = reader.read(kLimits[i], *values[i]);
+  readNonNegative(reader, "margin_m", domain.margin_m);
+  reader.finish();
+  domain.given = given[0] || given[1] || given[2] || given[3];
+  if (!domain.given) return domain;
+  for (std::size_t i = 0; i < kLimits.size(); ++i) {
+    if (!given[i]) {
+      reader.fail(kLimits[i],
+                  "missing: once one limit is given, all of x_min_m, x_max_m, "
+                  "y_min_m, y_max_m are needed");
+    }
+  }
+  reader.expect(domain.x_max_m > domain.x_min_m, "x_max_m", above("x_min_m", domain.x_min_m));
+  reader.expect(domain.y_max_m > domain.y_min_m, "y_max_m", above("y_min_m", domain.y_min_m));
+  return domain;
+}
+
+TimeConfig readTime(TableReader reader) {
+  TimeConfig time;
+  readPositive(reader, "end_s", time.end_s);
+  if (reader.read("cfl", time.cfl)) {
+    reader.expect(time.cfl > 0.0 && time.cfl <= 3.0, "cfl", "a number in (0, 3]");
+  }
+  reader.readEnum("step_rule", time.step_rule, timeStepRuleFromString, timeStepRuleNames());
+  readPositive(reader, "dt_max_s", time.dt_max_s);
+  readNonNegative(reader, "max_steps", time.max_steps);
+  reader.finish();
+  return time;
+}
+
+NeighbourConfig readNeighbours(TableReader reader) {
+  NeighbourConfig neighbours;
+  readNonNegative(reader, "skin_over_h0", neighbours.skin_over_h0);
+  if (reader.read("skin_velocity_max", neighbours.skin_velocity_max)) {
+    reader.expect(neighbours.skin_velocity_max >= 1.0 && neighbours.skin_velocity_max <= 100.0,
+                  "skin_velocity_max", "a number in [1, 100]");
+  }
+  if (reader.read("sort_every", neighbours.sort_every)) {
+    reader.expect(neighbours.sort_every >= 1, "sort_every", "an integer >= 1");
+  }
+  reader.finish();
+  return neighbours;
+}
+
+LoadsConfig readLoads(TableReader reader) {
+  LoadsConfig loads;
+  if (reader.read("sampling_k", loads.sampling_k)) {
+    reader.expect(loads.sampling_k > 0.0 && loads.sampling_k <= 50.0, "sampling_k",
+                  "a number in (0, 50]");
+  }
+  reader.finish();
+  return loads;
+}
+
+OutputConfig readOutput(TableReader reader) {
+  OutputConfig output;
+  readNonNegative(reader, "fields_every_s", output.fields_every_s);
+  readNonNegative(reader, "progress_every_s", output.progress_every_s);
+  readNonNegative(reader, "bodies_every_s", output.bodies_every_s);
+  readNonNegative(reader, "checkpoint_every_s", output.checkpoint_every_s);
+  readNonNegative(reader, "checkpoint_every_wall_s", output.checkpoint_every_wall_s);
+  if (reader.read("profile_times_s", output.profile_times_s)) {
+    const auto& times = output.profile_times_s;
+    const bool non_negative =
+        std::all_of(times.begin(), times.end(), [](double t) { return t >= 0.0; });
+    reader.expect(non_negative, "profile_times_s", "an array of numbers >= 0");
+    const bool increasing = std::adjacent_find(times.begin(), times.end(), [](double a, double b) {
+                              return b <= a;
+                            }) == times.end();
+    reader.expect(increasing, "profile_times_s", "strictly increasing times");
+  }
+  if (reader.read("profile_points", output.profile_points)) {
+    reader.expect(output.profile_points >= 2, "profile_points", "an integer >= 2");
+  }
+  reader.finish();
+  return output;
+}
+
+RunConfig readRun(TableReader reader) {
+  RunConfig run;
+  readNonNegative(reader, "threads", run.threads);
+  readPositive(reader, "density_min_ratio", run.density_min_ratio);
+  readPositive(reader, "density_max_ratio", run.density_max_ratio);
+  reader.expect(run.density_min_ratio < 1.0, "density_min_ratio", "a number in (0, 1)");
+  reader.expect(run.density_max_ratio > 1.0, "density_max_ratio", "a number > 1");
+  readPositive(reader, "mach_limit", run.mach_limit);
+  readPositive(reader, "mach_limit_steps", run.mach_limit_steps);
+  readNonNegative(reader, "hull_penetration_limit_over_h", run.hull_penetration_limit_over_h);
+  readNonNegative(reader, "max_memory_gb", run.max_memory_gb);
+  reader.read("allow_overlapping_bodies", run.allow_overlapping_bodies);
+  reader.finish();
+  return run;
+}
+
+// ---- bodies and sensors ------------------------------------------------------------------------
+
+/// A name usable as a CSV column: non-empty, without ','.
+void readColumnName(TableReader& reader, std::string& name) {
+  if (!reader.read("name", name)) return;
+  const bool usable = !name.empty() && name.find(',') == std::string::npos;
+  reader.expect(usable, "name", "a non-empty name without ',' (it names CSV columns)");
+}
+
+/// `path` relative to the directory of `case_file` (unless absolute), made absolute so that it
+/// stays valid in the resolved case written elsewhere; empty stays empty.
+std::string resolvePath(const std::string& path, const std::string& case_file) {
+  if (path.empty()) return path;
+  std::filesystem::path resolved(path);
+  if (resolved.is_relative()) resolved = std::filesystem::path(case_file).parent_path() / resolved;
+  std::error_code error;
+  const std::filesystem::path absolute = std::filesystem::absolute(resolved, error);
+  return (error ? resolved : absolute).lexically_normal().string();
+}
+
+/// Fails on `key` unless `path` (already resolved) names an existing regular file.
+void expectFile(const TableReader& reader, std::string_view key, const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_regular_file(path, error)) return;
+  reader.fail(key, "file not found: " + tomlQuoted(path) +
+                       " (a relative path is relative to the case file's directory)");
+}
+
+HullConfig readHull(TableReader reader, const std::string& case_file) {
+  HullConfig hull;
+  reader.readEnum("shape", hull.shape, hullShapeKindFromString, hullShapeKindNames());
+  if (reader.read("deadrise_deg", hull.deadrise_deg)) {
+    const bool ok = hull.deadrise_deg > 0.0 && hull.deadrise_deg < 90.0;
+    reader.expect(ok, "deadrise_deg", "a number in (0, 90)");
+  }
+  if (reader.read("port_deadrise_deg", hull.port_deadrise_deg)) {
+    const double port = hull.port_deadrise_deg;
+    reader.expect(port < 0.0 || (port > 0.0 && port < 90.0), "port_deadrise_deg",
+                  "a number < 0 (same as deadrise_deg) or in (0, 90)");
+  }
+  readPositive(reader, "half_breadth_m", hull.half_breadth_m);
+  readNonNegative(reader, "side_height_m", hull.side_height_m);
+  readPositive(reader, "radius_m", hull.radius_m);
+  if (reader.read("segments", hull.segments)) {
+    reader.expect(hull.segments >= 8, "segments", "an integer >= 8");
+  }
+  reader.read("polygon_csv", hull.polygon_csv);
+  reader.finish();
+  hull.polygon_csv = resolvePath(hull.polygon_csv, case_file);
+  if (hull.shape == HullShapeKind::Polygon) {
+    if (hull.polygon_csv.empty()) {
+      reader.fail("polygon_csv", "missing: shape \"polygon\" needs the path of its vertex CSV");
+    }
+    expectFile(reader, "polygon_csv", hull.polygon_csv);
+  }
+  return hull;
+}
+
+/// Each dof is a known name, listed once.
+void checkDofs(const TableReader& reader, const std::vector<std::string>& dofs) {
+  const std::vector<std::string> names = bodyDofNames();
+  for (auto dof = dofs.begin(); dof != dofs.end(); ++dof) {
+    if (std::find(names.begin(), names.end(), *dof) == names.end()) {
+      reader.fail("dofs", "expected each of \"x\", \"y\", \"theta\", got " + tomlQuoted(*dof));
+    }
+    if (std::find(dofs.begin(), dof, *dof) != dof) {
+      reader.fail("dofs", "degree of freedom " + tomlQuoted(*dof) + " is listed twice");
+    }
+  }
+}
+
+/// A free body needs a mass, and an inertia when it may rotate.
+void checkFreeBody(const BodyConfig& body, const TableReader& reader) {
+  if (body.mode != BodyMode::Free) return;
+  if (body.dofs.empty()) {
+    reader.fail("dofs", "mode \"free\" needs at least one of \"x\", \"y\", \"theta\"");
+  }
+  if (!(body.mass_kg_per_m > 0.0 || body.density_kgm3 > 0.0)) {
+    reader.fail("mass_kg_per_m", "a free body needs mass_kg_per_m > 0 or density_kgm3 > 0");
+  }
+  const bool rotates = std::find(body.dofs.begin(), body.dofs.end(), "theta") != body.dofs.end();
+  const bool inertia =
+      body.inertia_kgm2_per_m > 0.0 || body.radius_of_gyration_m > 0.0 || body.density_kgm3 > 0.0;
+  if (rotates && !inertia) {
+    reader.fail("inertia_kgm2_per_m",
+                "a free body with \"theta\" in dofs needs inertia_kgm2_per_m > 0, "
+                "radius_of_gyration_m > 0 or density_kgm3 > 0");
+  }
+}
+
+BodyConfig readBody(TableReader reader, std::size_t index, const std::string& case_file) {
+  BodyConfig body;
+  body.name = index == 0 ? "body" : "body" + std::to_string(index + 1);
+  readColumnName(reader, body.name);
+  reader.read("x_m", body.x_m);
+  reader.read("y_m", body.y_m);
+  reader.read("heel_deg", body.heel_deg);
+  std::vector<double> cog;
+  if (reader.read("cog_m", cog)) {
+    reader.expect(cog.size() == 2, "cog_m", "an array of 2 numbers [x, y]");
+    body.cog_given = true;
+    body.cog_x_m = cog[0];
+    body.cog_y_m = cog[1];
+  }
+  readNonNegative(reader, "mass_kg_per_m", body.mass_kg_per_m);
+  readNonNegative(reader, "inertia_kgm2_per_m", body.inertia_kgm2_per_m);
+  readNonNegative(reader, "radius_of_gyration_m", body.radius_of_gyration_m);
+  readNonNegative(reader, "density_kgm3", body.density_kgm3);
+  reader.readEnum("mode", body.mode, bodyModeFromString, bodyModeNames());
+  if (reader.read("dofs", body.dofs)) checkDofs(reader, body.dofs);
+  reader.read("vx_ms", body.vx_ms);
+  reader.read("vy_ms", body.vy_ms);
+  reader.read("omega_degs", body.omega_degs);
+  reader.read("velocity_csv", body.velocity_csv);
+  reader.readEnum("velocity_csv_sign", body.velocity_csv_down_positive, velocityCsvSignFromString,
+                  velocityCsvSignNames());
+  const TableReader hull = reader.table("hull");
+  reader.finish();
+  body.hull = readHull(hull, case_file);
+  checkFreeBody(body, reader);
+  body.velocity_csv = resolvePath(body.velocity_csv, case_file);
+  if (body.mode == BodyMode::Imposed && !body.velocity_csv.empty()) {
+    expectFile(reader, "velocity_csv", body.velocity_csv);
+  }
+  return body;
+}
+
+SensorConfig readSensor(TableReader reader, std::size_t index) {
+  SensorConfig sensor;
+  sensor.name = "P" + std::to_string(index + 1);
+  readColumnName(reader, sensor.name);
+  reader.read("body", sensor.body);
+  const bool has_z = reader.read("z_m", sensor.z_m);
+  if (has_z) reader.expect(sensor.z_m >= 0.0, "z_m", "a number >= 0");
+  const bool has_s = reader.read("s_m", sensor.s_m);
+  if (has_s) reader.expect(sensor.s_m >= 0.0, "s_m", "a number >= 0");
+  reader.readEnum("side", sensor.side, sensorSideFromString, sensorSideNames());
+  readPositive(reader, "width_m", sensor.width_m);
+  readPositive(reader, "k", sensor.k);
+  reader.readEnum("method", sensor.method, sensorMethodFromString, sensorMethodNames());
+  reader.finish();
+  if (has_z && has_s) reader.fail("s_m", "give exactly one of z_m and s_m, not both");
+  if (!has_z && !has_s) {
+    reader.fail("z_m",
+                "missing: give exactly one of z_m (height above the keel) and s_m "
+                "(abscissa along the hull)");
+  }
+  return sensor;
+}
+
+/// Fails on the first `[[TITLE]]` table whose name an earlier one already has.
+template <class Config>
+void checkUniqueNames(const std::vector<Config>& items, const std::vector<TableReader>& readers,
+                      std::string_view title) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (items[j].name != items[i].name) continue;
+      readers[i].fail("name", "duplicate name " + tomlQuoted(items[i].name) + " (also " +
+                                  std::string(title) + "[" + std::to_string(j) + "])");
+    }
+  }
+}
+
+/// Each sensor names an existing body; an absent (or empty) body is the first body.
+void resolveSensorBodies(std::vector<SensorConfig>& sensors, const std::vector<BodyConfig>& bodies,
+                         const std::vector<TableReader>& readers) {
+  std::string names;
+  for (const BodyConfig& body : bodies)
+    names += (names.empty() ? "" : ", ") + tomlQuoted(body.name);
+  for (std::size_t i = 0; i < sensors.size(); ++i) {
+    SensorConfig& sensor = sensors[i];
+    if (bodies.empty()) {
+      readers[i].fail("body", "a [[sensor]] needs a [[body]], and the case has none");
+    }
+    if (sensor.body.empty()) sensor.body = bodies.front().name;
+    const bool known = std::any_of(bodies.begin(), bodies.end(), [&](const BodyConfig& body) {
+      return body.name == sensor.body;
+    });
+    if (!known) {
+      readers[i].fail("body",
+                      "unknown body " + tomlQuoted(sensor.body) + " (bodies: " + names + ")");
+    }
+  }
+}
+
+CaseConfig readCase(const toml::table& table, const CaseSources& sources) {
+  TableReader root = TableReader::root(table, sources);
+  CaseConfig config;
+  readName(root, config.name);
+  const TableReader fluid = root.table("fluid");
+  config.fluid = readFluid(fluid);
+  config.physics = readPhysics(root.table("physics"));
+  config.tank = readTank(root.table("tank"));
+  config.domain = readDomain(root.table("domain"));
+  config.time = readTime(root.table("time"));
+  config.neighbours = readNeighbours(root.table("neighbours"));
+  config.loads = readLoads(root.table("loads"));
+  config.output = readOutput(root.table("output"));
+  config.run = readRun(root.table("run"));
+  std::vector<TableReader> bodies = root.tableArray("body");
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    config.bodies.push_back(readBody(bodies[i], i, sources.file));
+  const std::vector<TableReader> sensors = root.tableArray("sensor");
+  for (std::size_t i = 0; i < sensors.size(); ++i)
+    config.sensors.push_back(readSensor(sensors[i], i));
+  root.finish();
+  checkFluidLayout(config.fluid, fluid);
+  checkUniqueNames(config.bodies, bodies, "body");
+  checkUniqueNames(config.sensors, sensors, "sensor");
+  resolveSensorBodies(config.sensors, config.bodies, sensors);
+  validateCaseGeometry(config, bodies, sensors);
+  return config;
+}
+
+}  // namespace
+
+CaseConfig parseCase(std::string_view toml_text, const std::string& source_name,
+                     const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, std::string_view(source_name));
+  } catch (const toml::parse_error& error) {
+    const int line = static_cast<int>(error.source().begin.line);
+    throw CaseError({source_name, line, "", "TOML syntax: " + std::string(error.description())});
+  }
+  const CaseSources sources{source_name, applyOverrides(root, overrides)};
+  CaseConfig config = readCase(root, sources);
+  config.source_path = source_name;
+  return config;
+}
+
+CaseConfig loadCase(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw CaseError({path, 0, "",
+                     "is a directory, not a case file (give the path of a .toml "
+                     "case file, e.g. cases/zhao_wedge_imposed.toml)"});
+  }
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw CaseError({path, 0, "", "cannot open the case file"});
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parseCase(text.str(), path, overrides);
+}
+
+}  // namespace slamsph::app

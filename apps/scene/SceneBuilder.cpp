@@ -1,0 +1,119 @@
+#include "apps/scene/SceneBuilder.hpp"
+
+#include <algorithm>
+
+#include "fluid/GradedLayout.hpp"
+#include "fluid/LatticeLayout.hpp"
+
+namespace slamsph::app {
+
+fluid::FluidParams fluidParams(const CaseConfig& cfg) {
+  fluid::FluidParams prm;
+  prm.eos = {cfg.fluid.rho0_kgm3, cfg.fluid.c0_ms, cfg.fluid.gamma, cfg.fluid.p0_pa};
+  prm.gravity = cfg.physics.gravity ? cfg.physics.gravity_ms2 : 0.0;
+  prm.alpha = cfg.physics.artificial_viscosity ? cfg.physics.alpha : 0.0;
+  prm.delta = cfg.physics.density_diffusion == DensityDiffusion::MolteniColagrossi
+                  ? cfg.physics.delta
+                  : 0.0;
+  prm.wall_push_out = cfg.physics.wall_push_out;
+  prm.ghost_pressure = cfg.physics.ghost_pressure == GhostPressureRule::Hydrostatic
+                           ? fluid::GhostPressure::Hydrostatic
+                           : fluid::GhostPressure::Copy;
+  prm.skin = cfg.neighbours.skin_over_h0 * cfg.fluid.h0_m;
+  prm.skin_velocity_max = cfg.neighbours.skin_velocity_max;
+  prm.sort_every = cfg.neighbours.sort_every;
+  prm.cfl = cfg.time.cfl;
+  prm.step_rule = cfg.time.step_rule == TimeStepRule::Oger2006 ? fluid::StepRule::Oger2006
+                                                               : fluid::StepRule::SoundPlusSpeed;
+  prm.domain = domainBox(cfg);
+  return prm;
+}
+
+fluid::WallSet tankWalls(const CaseConfig& cfg) {
+  switch (cfg.tank.shape) {
+    case TankShape::Rectangle:
+      return fluid::WallSet::rectangularTank(cfg.tank.width_m, cfg.tank.height_m);
+    case TankShape::HalfDisc:
+      return fluid::WallSet::halfDiscBasin(cfg.tank.radius_m);
+    case TankShape::None:
+      break;
+  }
+  return {};
+}
+
+fluid::DomainBox domainBox(const CaseConfig& cfg) {
+  if (cfg.domain.given) {
+    return {cfg.domain.x_min_m, cfg.domain.x_max_m, cfg.domain.y_min_m, cfg.domain.y_max_m};
+  }
+  const double m = cfg.domain.margin_m;
+  switch (cfg.tank.shape) {
+    case TankShape::Rectangle:
+      return {-m, cfg.tank.width_m + m, -m, cfg.tank.height_m + m};
+    case TankShape::HalfDisc:
+      return {-cfg.tank.radius_m - m, cfg.tank.radius_m + m, -cfg.tank.radius_m - m,
+              cfg.tank.radius_m + m};
+    case TankShape::None:
+      break;
+  }
+  return {-1e9, 1e9, -1e9, 1e9};
+}
+
+fluid::ParticleSet initialParticles(const CaseConfig& cfg) {
+  fluid::ParticleSet ps;
+  const fluid::TaitEos eos(fluidParams(cfg).eos);
+  fluid::LayoutParams lp;
+  lp.h = cfg.fluid.h0_m;
+  lp.h_over_dx = cfg.fluid.h_over_dx;
+  lp.gravity = cfg.physics.gravity ? cfg.physics.gravity_ms2 : 0.0;
+  switch (cfg.fluid.layout) {
+    case LayoutKind::Blocks:
+      for (const FluidBlockConfig& b : cfg.fluid.blocks) {
+        lp.surface_y = b.y_max_m;
+        fluid::fillRectangle(ps, eos, lp, b.x_min_m, b.x_max_m, b.y_min_m, b.y_max_m);
+      }
+      break;
+    case LayoutKind::Graded: {
+      fluid::GradedLayoutParams gp;
+      gp.h0 = cfg.fluid.h0_m;
+      gp.h_over_dx = cfg.fluid.h_over_dx;
+      gp.growth = cfg.fluid.growth;
+      gp.refined_radius = std::min(cfg.fluid.refined_radius_m, 0.999 * cfg.tank.radius_m);
+      gp.basin_radius = cfg.tank.radius_m;
+      gp.gravity = lp.gravity;
+      fluid::fillGradedHalfDisc(ps, eos, gp);
+      break;
+    }
+    case LayoutKind::HalfDiscPolar:
+      lp.surface_y = 0.0;
+      fluid::fillHalfDiscPolar(ps, eos, lp, cfg.tank.radius_m);
+      break;
+  }
+  return ps;
+}
+
+fluid::FluidSolver buildFluid(const CaseConfig& cfg,
+                              const std::vector<coupling::CoupledBody>& bodies) {
+  fluid::WallSet walls = tankWalls(cfg);
+  for (const coupling::CoupledBody& b : bodies) {
+    walls.addHull(b.hull.vertices(),
+                  {{b.state.x, b.state.y, b.state.theta}, b.state.vx, b.state.vy, b.state.omega});
+  }
+  fluid::FluidSolver solver(fluidParams(cfg), initialParticles(cfg), std::move(walls));
+  if (!bodies.empty()) solver.removeInsideHulls();
+  return solver;
+}
+
+fluid::FluidSolver buildFluid(const CaseConfig& cfg) {
+  return buildFluid(cfg, {});
+}
+
+coupling::CouplingParams couplingParams(const CaseConfig& cfg) {
+  coupling::CouplingParams prm;
+  const double dx = cfg.fluid.h0_m / cfg.fluid.h_over_dx;
+  prm.force.sampling_distance_m = cfg.loads.sampling_k * cfg.fluid.h0_m;  // (41)-(42), d = k·h0
+  prm.force.max_gap_m = 2.0 * dx;
+  prm.force.gravity_mps2 = cfg.physics.gravity ? cfg.physics.gravity_ms2 : 0.0;
+  return prm;
+}
+
+}  // namespace slamsph::app
