@@ -2,6 +2,7 @@
 /// Checkpoint files (HDF5 1.10 C API).
 #include "apps/io/Checkpoint.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -13,26 +14,42 @@ namespace {
 
 constexpr const char* kFormat = "slamsph-checkpoint-1";
 
-/// The clock as (attribute name, value) pairs, in one place for writing and reading.
+/// The fixed fields of the clock as (attribute name, value) pairs, in one place for writing and
+/// reading; the schedule entries follow them under their own names.
 template <class Visit>
 void visitClock(RunClock& c, Visit&& visit) {
-  double next_profile = static_cast<double>(c.next_profile);
   double step = static_cast<double>(c.step);
   double mach = static_cast<double>(c.mach_steps);
   visit("t_s", c.t);
   visit("step", step);
-  visit("next_output_s", c.next_output);
-  visit("next_body_s", c.next_body);
-  visit("next_profile", next_profile);
-  visit("last_written_s", c.last_written);
   visit("particle_steps", c.particle_steps);
   visit("wall_s", c.wall_s);
   visit("skipped_time_s", c.skipped_time_s);
   visit("mach_steps", mach);
-  visit("next_checkpoint_s", c.next_checkpoint);
-  c.next_profile = static_cast<std::size_t>(next_profile);
   c.step = static_cast<long>(step);
   c.mach_steps = static_cast<long>(mach);
+}
+
+/// Every float64 attribute of the root that is not a fixed clock field: the schedules.
+std::map<std::string, double> readSchedule(hid_t file, const std::string& what) {
+  std::vector<std::string> names;
+  auto collect = [](hid_t, const char* name, const H5A_info_t*, void* op) -> herr_t {
+    static_cast<std::vector<std::string>*>(op)->push_back(name);
+    return 0;
+  };
+  h5::checkStatus(H5Aiterate2(file, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names), what);
+  RunClock fixed;
+  std::vector<std::string> fixed_names;
+  visitClock(fixed, [&](const char* name, double&) { fixed_names.emplace_back(name); });
+  std::map<std::string, double> schedule;
+  for (const std::string& name : names) {
+    if (std::find(fixed_names.begin(), fixed_names.end(), name) != fixed_names.end()) continue;
+    h5::Handle attr = h5::checked(H5Aopen(file, name.c_str(), H5P_DEFAULT), H5Aclose, what);
+    h5::Handle type = h5::checked(H5Aget_type(attr.get()), H5Tclose, what);
+    if (H5Tget_class(type.get()) != H5T_FLOAT) continue;  // format, case_toml
+    schedule[name] = h5::readDoubleAttribute(file, name.c_str(), what);
+  }
+  return schedule;
 }
 
 /// Row-major rows × 3 of hull poses.
@@ -44,6 +61,13 @@ std::vector<double> flattenPoses(const std::vector<bodies::Pose2>& poses) {
 }
 
 }  // namespace
+
+double RunClock::scheduled(const std::string& key, const std::string& fallback) const {
+  if (auto it = schedule.find(key); it != schedule.end()) return it->second;
+  if (auto it = schedule.find(fallback); !fallback.empty() && it != schedule.end())
+    return it->second;
+  throw std::runtime_error("the checkpoint has no schedule entry " + key);
+}
 
 void writeCheckpoint(const std::string& path, const Checkpoint& c) {
   writeCheckpoint(
@@ -62,6 +86,8 @@ void writeCheckpoint(const std::string& path, const CheckpointView& c) {
     visitClock(clock, [&](const char* name, double& v) {
       h5::writeDoubleAttribute(file.get(), name, v, what);
     });
+    for (const auto& [name, v] : clock.schedule)
+      h5::writeDoubleAttribute(file.get(), name.c_str(), v, what);
     const fluid::FluidRestartView& f = c.fluid;
     h5::Handle fl = h5::checked(
         H5Gcreate2(file.get(), "fluid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, what);
@@ -108,6 +134,7 @@ Checkpoint readCheckpoint(const std::string& path) {
   visitClock(c.clock, [&](const char* name, double& v) {
     v = h5::readDoubleAttribute(file.get(), name, what);
   });
+  c.clock.schedule = readSchedule(file.get(), what);
   h5::Handle fl = h5::checked(H5Gopen2(file.get(), "fluid", H5P_DEFAULT), H5Gclose, what);
   const std::string fw = what + ":/fluid";
   fluid::FluidRestart& f = c.fluid;

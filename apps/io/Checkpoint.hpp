@@ -4,14 +4,15 @@
 /// continues bit-identically.
 ///
 /// Layout of `checkpoint.h5`: root attributes `format` ("slamsph-checkpoint-1"), `case_toml`
-/// (the resolved case), the loop clock (`t_s`, `step`, `next_output_s`, `next_body_s`,
-/// `next_profile`, `last_written_s`, `particle_steps`, `wall_s`, `skipped_time_s`,
-/// `mach_steps`, `next_checkpoint_s`); group `/fluid` with float64 x, y, vx, vy, rho, h, mass,
-/// x_built, y_built, int64 id, float64 hull_pose_built (hulls × 3: x, y, θ) and attributes
-/// `builds_since_sort`, `removed`, `removed_mass`; group `/bodies` with float64 state (bodies × 6:
-/// x, y, θ, vx, vy, ω).
+/// (the resolved case), the loop clock (`t_s`, `step`, `particle_steps`, `wall_s`,
+/// `skipped_time_s`, `mach_steps`) and one float64 attribute per entry of the outputs'
+/// schedules (`next_output_s`, `last_written_s`, `next_body_s`, `next_profile`, ...); group
+/// `/fluid` with float64 x, y, vx, vy, rho, h, mass, x_built, y_built, int64 id, float64
+/// hull_pose_built (hulls × 3: x, y, θ) and attributes `builds_since_sort`, `removed`,
+/// `removed_mass`; group `/bodies` with float64 state (bodies × 6: x, y, θ, vx, vy, ω).
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,17 +23,20 @@ namespace slamsph::app {
 
 /// Bookkeeping of the time loop that the results depend on.
 struct RunClock {
-  double t = 0.0;                ///< simulated time [s]
-  long step = 0;                 ///< steps taken
-  double next_output = 0.0;      ///< time of the next fields snapshot [s]
-  double next_body = 0.0;        ///< time of the next bodies.csv row [s]
-  std::size_t next_profile = 0;  ///< index of the next pressure profile time
-  double last_written = 0.0;     ///< time of the last fields snapshot [s]
-  double particle_steps = 0.0;   ///< Σ fluid particles over steps (for the rate)
-  double wall_s = 0.0;           ///< wall time used so far, over every part of the run [s]
-  double skipped_time_s = 0.0;   ///< simulated time skipped by a ballistic start [s]
-  long mach_steps = 0;           ///< consecutive steps above the Mach limit
-  double next_checkpoint = 0.0;  ///< time of the next checkpoint by simulated time [s]
+  double t = 0.0;               ///< simulated time [s]
+  long step = 0;                ///< steps taken
+  double particle_steps = 0.0;  ///< Σ fluid particles over steps (for the rate)
+  double wall_s = 0.0;          ///< wall time used so far, over every part of the run [s]
+  double skipped_time_s = 0.0;  ///< simulated time skipped by a ballistic start [s]
+  long mach_steps = 0;          ///< consecutive steps above the Mach limit
+  /// The outputs' schedules, each entry owned by one output under its own name (e.g.
+  /// `next_output_s`, the time of the next fields snapshot): checkpointed as they are.
+  std::map<std::string, double> schedule;
+
+  /// The schedule entry `key`; `fallback` (when given) is read where `key` is missing, for a
+  /// checkpoint written before that output had an entry of its own. Throws std::runtime_error
+  /// when neither is there.
+  double scheduled(const std::string& key, const std::string& fallback = "") const;
 };
 
 /// One checkpoint.

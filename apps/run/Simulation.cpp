@@ -14,27 +14,24 @@
 
 #include "apps/case/CaseLoader.hpp"
 #include "apps/io/Checkpoint.hpp"
-#include "apps/io/CsvWriter.hpp"
-#include "apps/io/FieldWriter.hpp"
 #include "apps/io/RunReport.hpp"
-#include "apps/io/Version.hpp"
-#include "apps/run/BodyOutputs.hpp"
+#include "apps/run/BodiesOutput.hpp"
+#include "apps/run/CheckpointOutput.hpp"
+#include "apps/run/EnergyOutput.hpp"
+#include "apps/run/FieldsOutput.hpp"
+#include "apps/run/ProfilesOutput.hpp"
+#include "apps/run/ProgressOutput.hpp"
+#include "apps/run/ReportOutput.hpp"
+#include "apps/run/SensorsOutput.hpp"
 #include "apps/run/SignalGuard.hpp"
-#include "apps/run/TerminalProgress.hpp"
 #include "apps/scene/BodyBuilder.hpp"
 #include "apps/scene/SceneBuilder.hpp"
-#include "fluid/EnergyBudget.hpp"
 #include "fluid/HealthCheck.hpp"
 #include "fluid/Rk3Ssp.hpp"
 
 namespace slamsph::app {
 
 namespace {
-FieldView fieldView(const fluid::ParticleSet& ps) {
-  return {ps.fluidCount(), ps.x.data(), ps.y.data(), ps.vx.data(), ps.vy.data(),
-          ps.rho.data(),   ps.p.data(), ps.h.data(), ps.m.data(),  ps.id.data()};
-}
-
 double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -88,13 +85,6 @@ double Simulation::firstTimeStep() {
   return std::min(fluid_.stableTimeStep(), cfg_.time.dt_max_s);
 }
 
-std::vector<coupling::BodyState> Simulation::bodyStates() const {
-  std::vector<coupling::BodyState> states;
-  for (const coupling::CoupledBody& b : system_->bodies())
-    states.push_back(b.state);
-  return states;
-}
-
 double Simulation::surfaceHeight() const {
   double surface = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < fluid_.particles().fluidCount(); ++i) {
@@ -112,9 +102,35 @@ double Simulation::skippedTime() const {
                   cfg_.time.end_s);
 }
 
+/// What one run() holds while it goes: the clock, the outputs in the order they run after a
+/// step, and the ones the loop also calls directly.
+struct Simulation::Session {
+  RunClock clk;
+  std::vector<std::unique_ptr<RunOutput>> outputs;
+  FieldsOutput* fields = nullptr;
+  ReportOutput* report = nullptr;
+  CheckpointOutput* checkpoint = nullptr;
+  ProgressOutput* progress = nullptr;
+  std::filesystem::path out;
+  std::string case_toml;
+  std::chrono::steady_clock::time_point t_start = std::chrono::steady_clock::now();
+  double wall_before = 0.0;  // wall time of the earlier parts of a resumed run [s]
+
+  /// Wall time of the run so far [s].
+  double wallNow() const {
+    return wall_before + seconds(t_start, std::chrono::steady_clock::now());
+  }
+  /// The outputs' view of the run.
+  RunContext context(coupling::CoupledSystem& system) {
+    return {clk, system, wallNow(), [this] { return wallNow(); }};
+  }
+};
+
+Simulation::~Simulation() = default;
+
 RunOutcome Simulation::run(const RunOptions& opt) {
   report_.reset();
-  last_checkpoint_t_ = -1.0;
+  session_.reset();
   output_failed_ = false;
   try {
     return runLoop(opt);
@@ -126,11 +142,13 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     const std::filesystem::path out(opt.out_dir);
     std::error_code ignored;
     std::filesystem::remove(out / "checkpoint.h5.tmp", ignored);
+    const double last_checkpoint_t =
+        session_ && session_->checkpoint ? session_->checkpoint->lastTime() : -1.0;
     std::ostringstream msg;
     msg << "the run stopped at step " << report_->figures().steps
         << ", t = " << report_->figures().simulated_time_s << " s: " << error.what() << "; ";
-    if (last_checkpoint_t_ >= 0.0) {
-      msg << "the last checkpoint (t = " << last_checkpoint_t_ << " s) in "
+    if (last_checkpoint_t >= 0.0) {
+      msg << "the last checkpoint (t = " << last_checkpoint_t << " s) in "
           << (out / "checkpoint.h5").string()
           << " is whole: make room, then continue with slamsph run --resume " << opt.out_dir;
     } else {
@@ -153,200 +171,136 @@ std::string Simulation::message() const {
 }
 
 RunOutcome Simulation::runLoop(const RunOptions& opt) {
+  session_ = std::make_unique<Session>();
+  Session& s = *session_;
+  openRun(opt, s);
+  const fluid::HealthLimits limits{cfg_.run.density_min_ratio * cfg_.fluid.rho0_kgm3,
+                                   cfg_.run.density_max_ratio * cfg_.fluid.rho0_kgm3,
+                                   cfg_.run.hull_penetration_limit_over_h};
+  SignalGuard signals;
+  while (s.clk.t < cfg_.time.end_s &&
+         (cfg_.time.max_steps <= 0 || s.clk.step < cfg_.time.max_steps)) {
+    system_->beginStep();
+    double stop = RunOutput::kNever;  // the steps land on every output's times
+    for (const auto& o : s.outputs)
+      stop = std::min(stop, o->nextStop(s.clk));
+    const double dt = nextTimeStep(s.clk.t, stop);
+    const double t_before = s.clk.t;
+    fluid::rk3Step(*system_, s.clk.t, dt);
+    s.clk.t = (s.clk.t + dt >= stop - 1e-15 * stop) ? stop : s.clk.t + dt;
+    system_->pushMotion(s.clk.t);
+    ++s.clk.step;
+    s.clk.particle_steps += static_cast<double>(fluid_.particles().fluidCount());
+    const std::string defect = diagnose(s.clk, limits);
+    if (!defect.empty()) return stopFailed(s, defect, t_before);
+    RunContext c = s.context(*system_);
+    for (const auto& o : s.outputs)
+      o->afterStep(c);
+    if (signals.pending() != 0) return stopInterrupted(s, signals.pending(), opt.out_dir);
+  }
+  RunContext c = s.context(*system_);
+  for (const auto& o : s.outputs)
+    o->finish(c);
+  return RunOutcome::Completed;
+}
+
+void Simulation::openRun(const RunOptions& opt, Session& s) {
   namespace fs = std::filesystem;
   const int threads = opt.threads > 0 ? opt.threads : cfg_.run.threads;
   if (threads > 0) omp_set_num_threads(threads);
-  const fs::path out(opt.out_dir);
-  const std::string checkpoint_path = (out / "checkpoint.h5").string();
-  const std::string case_toml = resolvedCaseToml(cfg_);
+  s.out = opt.out_dir;
+  s.case_toml = resolvedCaseToml(cfg_);
   interrupt_signal_ = 0;
-
-  RunClock clk;
+  const fs::path checkpoint_path = s.out / "checkpoint.h5";
   if (opt.resume) {
-    Checkpoint c = readCheckpoint(checkpoint_path);
-    if (c.case_toml != case_toml) {
-      throw std::runtime_error(checkpoint_path + " belongs to another case than " +
-                               (out / "case.toml").string());
+    Checkpoint c = readCheckpoint(checkpoint_path.string());
+    if (c.case_toml != s.case_toml) {
+      throw std::runtime_error(checkpoint_path.string() + " belongs to another case than " +
+                               (s.out / "case.toml").string());
     }
-    clk = c.clock;
-    system_->restoreStates(c.bodies, clk.t);
+    s.clk = c.clock;
+    system_->restoreStates(c.bodies, s.clk.t);
     fluid_.restore(c.fluid);
   } else {
-    fs::create_directories(out);
-    fs::remove(out / "run.json");
+    fs::create_directories(s.out);
+    fs::remove(s.out / "run.json");
     fs::remove(checkpoint_path);
-    fs::remove(out / "last_good.h5");
+    fs::remove(s.out / "last_good.h5");
   }
-
-  report_ = std::make_unique<RunReport>((out / "run.json").string());
-  RunReport& report = *report_;
-  RunFigures& fig = report.figures();
+  s.wall_before = s.clk.wall_s;
+  report_ = std::make_unique<RunReport>((s.out / "run.json").string());
+  RunFigures& fig = report_->figures();
   fig.status = RunStatus::Running;
   fig.case_name = cfg_.name;
   fig.particles = static_cast<std::int64_t>(fluid_.particles().fluidCount());
   fig.end_time_s = cfg_.time.end_s;
   fig.threads = omp_get_max_threads();
-  report.write();
-  if (!opt.resume) {
-    std::ofstream resolved(out / "case.toml");
-    resolved << case_toml;
-  }
-  const auto mode = opt.resume ? CsvWriter::Mode::Append : CsvWriter::Mode::Truncate;
-  FieldWriter fields(opt.out_dir,
-                     opt.resume ? FieldWriter::Mode::Append : FieldWriter::Mode::Truncate);
-  if (!fields.recoveryNote().empty())
-    std::fprintf(stderr, "note: %s\n", fields.recoveryNote().c_str());
-  BodyOutputs body_out(cfg_, opt.out_dir, system_->bodies(), mode);
-  CsvWriter energy_csv((out / "energy.csv").string(),
-                       {"t", "kinetic_J", "potential_J", "compressive_J", "total_J", "mass_kg"},
-                       mode);
+  report_->write();
+  if (!opt.resume) std::ofstream(s.out / "case.toml") << s.case_toml;
+  makeOutputs(opt, s);
+  RunContext c = s.context(*system_);
   if (opt.resume) {
-    fields.dropSnapshotsAfter(clk.t);
-    body_out.dropRowsAfter(clk.t);
-    energy_csv.dropRowsAfter(clk.t);
+    for (const auto& o : s.outputs)
+      o->resume(c);
+  } else {
+    // Ballistic start: the fluid at rest is not stepped while free bodies fall towards it.
+    s.clk.t = std::min(system_->ballisticStart(surfaceHeight(), 2.0 * cfg_.fluid.h0_m, gravity()),
+                       cfg_.time.end_s);
+    s.clk.skipped_time_s = s.clk.t;
+    system_->beginStep();
+    for (const auto& o : s.outputs)
+      o->start(c);
   }
-  auto writeFields = [&]() {
-    fields.write(clk.t, fieldView(fluid_.particles()));
-    clk.last_written = clk.t;
-    const fluid::EnergyBudget e = fluid::energyBudget(fluid_.particles(), fluid_.eos(), gravity());
-    energy_csv.row({clk.t, e.kinetic, e.potential, e.compressive, e.total(), e.mass});
+  fig.skipped_time_s = s.clk.skipped_time_s;
+}
+
+void Simulation::makeOutputs(const RunOptions& opt, Session& s) {
+  const OutputConfig& o = cfg_.output;
+  const double end = cfg_.time.end_s;
+  auto add = [&s](auto output) {
+    auto* raw = output.get();
+    s.outputs.push_back(std::move(output));
+    return raw;
   };
-  const bool has_bodies = !system_->bodies().empty();
-  const double body_every = cfg_.output.bodies_every_s;
-  const auto& profile_times = cfg_.output.profile_times_s;
-  const double every = cfg_.output.fields_every_s;
-  const double ck_every = cfg_.output.checkpoint_every_s;
+  if (!system_->bodies().empty())
+    add(std::make_unique<BodiesOutput>(opt.out_dir, opt.resume, o.bodies_every_s,
+                                       system_->bodies()));
+  if (!cfg_.sensors.empty())
+    add(std::make_unique<SensorsOutput>(opt.out_dir, opt.resume, o.bodies_every_s,
+                                        buildSensors(cfg_, system_->bodies())));
+  add(std::make_unique<ProfilesOutput>(cfg_, opt.out_dir));
+  s.fields = add(std::make_unique<FieldsOutput>(opt.out_dir, opt.resume, o.fields_every_s, end));
+  add(std::make_unique<EnergyOutput>(opt.out_dir, opt.resume, o.fields_every_s, end, gravity()));
+  s.report = add(std::make_unique<ReportOutput>(*report_, o.fields_every_s, end, s.wall_before));
+  s.checkpoint =
+      add(std::make_unique<CheckpointOutput>((s.out / "checkpoint.h5").string(), s.case_toml,
+                                             o.checkpoint_every_s, o.checkpoint_every_wall_s, end));
   ProgressOptions popt;
   popt.quiet = opt.quiet;
-  popt.interval_s = cfg_.output.progress_every_s;
-  ProgressReporter progress(popt);
-  SignalGuard signals;
+  popt.interval_s = o.progress_every_s;
+  s.progress = add(std::make_unique<ProgressOutput>(popt, end));
+}
 
-  const auto t_start = std::chrono::steady_clock::now();
-  const double wall_before = clk.wall_s;
-  auto wallNow = [&]() { return wall_before + seconds(t_start, std::chrono::steady_clock::now()); };
-  auto bodyOutputs = [&]() {
-    if (has_bodies && clk.t >= clk.next_body - 1e-12) {
-      body_out.write(clk.t, *system_);
-      clk.next_body = body_every > 0.0 ? clk.next_body + body_every : clk.t;
-    }
-    while (clk.next_profile < profile_times.size() &&
-           clk.t >= profile_times[clk.next_profile] - 1e-12) {
-      body_out.writeProfiles(clk.t, *system_);
-      ++clk.next_profile;
-    }
-  };
-  if (!opt.resume) {
-    // Ballistic start: the fluid at rest is not stepped while free bodies fall towards it.
-    clk.t = std::min(system_->ballisticStart(surfaceHeight(), 2.0 * cfg_.fluid.h0_m, gravity()),
-                     cfg_.time.end_s);
-    clk.skipped_time_s = clk.t;
-    clk.next_body = clk.t;
-    while (clk.next_profile < profile_times.size() && profile_times[clk.next_profile] < clk.t)
-      ++clk.next_profile;
-    clk.next_output = every > 0.0 ? (std::floor(clk.t / every) + 1.0) * every : cfg_.time.end_s;
-    clk.next_checkpoint = ck_every > 0.0 ? (std::floor(clk.t / ck_every) + 1.0) * ck_every : 0.0;
-    system_->beginStep();
-    writeFields();
-    bodyOutputs();
-  }
-  fig.skipped_time_s = clk.skipped_time_s;
+RunOutcome Simulation::stopFailed(Session& s, const std::string& defect, double t_before) {
+  s.progress->breakLine();
+  const std::string saved = writeLastGood(s, t_before);
+  std::ostringstream msg;
+  msg << "step " << s.clk.step << ", t = " << s.clk.t << " s: " << defect << "; " << saved;
+  RunContext c = s.context(*system_);
+  s.report->close(c, RunStatus::Failed, msg.str());
+  return RunOutcome::Failed;
+}
 
-  auto fill = [&](double wall) {
-    const fluid::FluidCounters& c = fluid_.counters();
-    fig.steps = clk.step;
-    fig.simulated_time_s = clk.t;
-    fig.wall_s = wall;
-    fig.particles_now = static_cast<std::int64_t>(fluid_.particles().fluidCount());
-    fig.particles_removed = static_cast<std::int64_t>(c.removed);
-    fig.ghosts = static_cast<std::int64_t>(fluid_.particles().ghostCount());
-    fig.particle_steps_per_s = wall > 0.0 ? clk.particle_steps / wall : 0.0;
-    const double segment = wall - wall_before;  // the counters below cover this process only
-    fig.pair_interactions_per_s = segment > 0.0 ? c.pair_entries / segment : 0.0;
-    fig.neighbour_rebuilds = fluid_.neighbours().builds();
-    fig.peak_memory_bytes = peakMemoryBytes();
-    fig.extra_numbers["wall_push_outs"] = static_cast<double>(c.pushed_out);
-    fig.extra_numbers["neighbour_rebuilds_inside_step"] = static_cast<double>(c.builds_inside_step);
-    fig.extra_numbers["particles_removed_mass_kg"] = c.removed_mass;
-    fig.extra_numbers["particle_force_evaluations_per_s"] =
-        segment > 0.0 ? c.particle_evaluations / segment : 0.0;
-  };
-  double last_checkpoint_wall = wallNow();
-  auto checkpoint = [&]() {
-    clk.wall_s = wallNow();
-    writeCheckpoint(checkpoint_path,
-                    CheckpointView{case_toml, clk, fluid_.restartView(), bodyStates()});
-    last_checkpoint_wall = clk.wall_s;
-    last_checkpoint_t_ = clk.t;
-  };
-  auto finish = [&](RunStatus status, const std::string& message) {
-    fill(wallNow());
-    fig.status = status;
-    fig.message = message;
-    report.write();
-  };
-
-  const fluid::HealthLimits limits{cfg_.run.density_min_ratio * cfg_.fluid.rho0_kgm3,
-                                   cfg_.run.density_max_ratio * cfg_.fluid.rho0_kgm3,
-                                   cfg_.run.hull_penetration_limit_over_h};
-  while (clk.t < cfg_.time.end_s && (cfg_.time.max_steps <= 0 || clk.step < cfg_.time.max_steps)) {
-    system_->beginStep();
-    double stop = clk.next_output;
-    if (clk.next_profile < profile_times.size())
-      stop = std::min(stop, profile_times[clk.next_profile]);
-    const double dt = nextTimeStep(clk.t, stop);
-    const double t_before = clk.t;
-    fluid::rk3Step(*system_, clk.t, dt);
-    clk.t = (clk.t + dt >= stop - 1e-15 * stop) ? stop : clk.t + dt;
-    system_->pushMotion(clk.t);
-    ++clk.step;
-    clk.particle_steps += static_cast<double>(fluid_.particles().fluidCount());
-    const std::string defect = diagnose(clk, limits);
-    if (!defect.empty()) {
-      progress.breakLine();
-      const std::string saved = writeLastGood(out, fields, case_toml, clk, t_before);
-      std::ostringstream msg;
-      msg << "step " << clk.step << ", t = " << clk.t << " s: " << defect << "; " << saved;
-      finish(RunStatus::Failed, msg.str());
-      return RunOutcome::Failed;
-    }
-    bodyOutputs();
-    const double wall = wallNow();
-    if (clk.t >= clk.next_output || clk.t >= cfg_.time.end_s) {
-      writeFields();
-      clk.next_output = every > 0.0 ? clk.next_output + every : cfg_.time.end_s;
-      fill(wall);
-      report.write();
-    }
-    const bool ck_due = (ck_every > 0.0 && clk.t >= clk.next_checkpoint - 1e-12) ||
-                        (cfg_.output.checkpoint_every_wall_s > 0.0 &&
-                         wall - last_checkpoint_wall >= cfg_.output.checkpoint_every_wall_s);
-    if (ck_every > 0.0) {
-      while (clk.next_checkpoint <= clk.t + 1e-12)
-        clk.next_checkpoint += ck_every;
-    }
-    if (signals.pending() != 0) {
-      checkpoint();
-      progress.breakLine();
-      interrupt_signal_ = signals.pending();
-      std::ostringstream msg;
-      msg << "interrupted by " << (interrupt_signal_ == SIGINT ? "SIGINT" : "SIGTERM")
-          << " at step " << clk.step << ", t = " << clk.t
-          << " s; continue with: slamsph run --resume " << opt.out_dir;
-      finish(RunStatus::Interrupted, msg.str());
-      return RunOutcome::Interrupted;
-    }
-    if (ck_due && clk.t < cfg_.time.end_s) checkpoint();
-    progress.update({clk.t, cfg_.time.end_s, clk.step, fluid_.particles().fluidCount(), wall,
-                     wall > 0.0 ? clk.particle_steps / wall : 0.0});
-  }
-  if (clk.t != clk.last_written) writeFields();
-  finish(RunStatus::Completed,
-         clk.t >= cfg_.time.end_s ? "reached the end time" : "reached time.max_steps");
-  const double wall = wallNow();
-  progress.finish({clk.t, cfg_.time.end_s, clk.step, fluid_.particles().fluidCount(), wall,
-                   wall > 0.0 ? clk.particle_steps / wall : 0.0});
-  return RunOutcome::Completed;
+RunOutcome Simulation::stopInterrupted(Session& s, int signal, const std::string& out_dir) {
+  RunContext c = s.context(*system_);
+  s.checkpoint->writeNow(c);
+  s.progress->breakLine();
+  interrupt_signal_ = signal;
+  std::ostringstream msg;
+  msg << "interrupted by " << (signal == SIGINT ? "SIGINT" : "SIGTERM") << " at step " << s.clk.step
+      << ", t = " << s.clk.t << " s; continue with: slamsph run --resume " << out_dir;
+  s.report->close(c, RunStatus::Interrupted, msg.str());
+  return RunOutcome::Interrupted;
 }
 
 std::string Simulation::diagnose(RunClock& clk, const fluid::HealthLimits& limits) const {
@@ -368,27 +322,20 @@ std::string Simulation::diagnose(RunClock& clk, const fluid::HealthLimits& limit
   return "";
 }
 
-std::string Simulation::writeLastGood(const std::filesystem::path& out, FieldWriter& fields,
-                                      const std::string& case_toml, const RunClock& clk,
-                                      double t_before) {
+std::string Simulation::writeLastGood(Session& s, double t_before) {
   // The state at the start of the failed step: the last state that passed every check.
-  RunClock good = clk;
+  RunClock good = s.clk;
   good.t = t_before;
-  good.step = clk.step - 1;
-  fluid::FluidRestart r = fluid_.savedRestartState();
-  std::vector<double> p(r.size());
-  for (std::size_t i = 0; i < r.size(); ++i)
-    p[i] = fluid_.eos().pressure(r.rho[i]);
+  good.step = s.clk.step - 1;
+  const fluid::FluidRestart r = fluid_.savedRestartState();
   std::ostringstream where;
   where << "last good state (step " << good.step << ", t = " << good.t << " s)";
   try {
-    writeCheckpoint((out / "last_good.h5").string(), {case_toml, good, r, system_->savedStates()});
+    writeCheckpoint((s.out / "last_good.h5").string(),
+                    {s.case_toml, good, r, system_->savedStates()});
     where << " in last_good.h5";
-    if (good.t > clk.last_written) {
-      fields.write(good.t, {r.size(), r.x.data(), r.y.data(), r.vx.data(), r.vy.data(),
-                            r.rho.data(), p.data(), r.h.data(), r.m.data(), r.id.data()});
+    if (s.fields->writeLastGood(s.clk, good.t, r, fluid_.eos()))
       where << " and as the last snapshot of fields.h5";
-    }
   } catch (const std::exception& e) {
     where << " could not be written: " << e.what();
   }

@@ -9,7 +9,6 @@
 
 #include "apps/case/CaseConfig.hpp"
 #include "apps/io/Checkpoint.hpp"
-#include "apps/io/FieldWriter.hpp"
 #include "apps/io/RunReport.hpp"
 #include "coupling/CoupledSystem.hpp"
 #include "fluid/FluidSolver.hpp"
@@ -37,6 +36,8 @@ class Simulation {
  public:
   /// Builds the scene of a resolved case.
   explicit Simulation(CaseConfig cfg);
+  /// Closes what a run left open.
+  ~Simulation();
 
   /// Runs to the end time, writing every output into opt.out_dir; with opt.resume, continues
   /// from the checkpoint in opt.out_dir (whose case must be this one) bit-identically. An
@@ -69,14 +70,22 @@ class Simulation {
   /// Fraction of the particles whose speed sets the bulk Mach number (the rest: jets, spray).
   static constexpr double kBulkFraction = 0.9;
 
+  struct Session;
   RunOutcome runLoop(const RunOptions& opt);
+  /// Restores a checkpoint or prepares a fresh folder, writes run.json and case.toml, makes
+  /// the outputs and starts them (at the ballistic start) or resumes them.
+  void openRun(const RunOptions& opt, Session& s);
+  /// The outputs of the case, in the order they run after each step.
+  void makeOutputs(const RunOptions& opt, Session& s);
+  /// Ends a run whose state failed a check: keeps the last good state, says where.
+  RunOutcome stopFailed(Session& s, const std::string& defect, double t_before);
+  /// Ends a run stopped by SIGINT or SIGTERM, after a checkpoint.
+  RunOutcome stopInterrupted(Session& s, int signal, const std::string& out_dir);
   double nextTimeStep(double t, double next_output);
   /// The defect of the state after a step ("" when sound); counts steps above the Mach limit.
   std::string diagnose(RunClock& clk, const fluid::HealthLimits& limits) const;
   /// Writes the state at the start of the failed step; returns where it went.
-  std::string writeLastGood(const std::filesystem::path& out, FieldWriter& fields,
-                            const std::string& case_toml, const RunClock& clk, double t_before);
-  std::vector<coupling::BodyState> bodyStates() const;
+  std::string writeLastGood(Session& s, double t_before);
   double surfaceHeight() const;
   double gravity() const;
 
@@ -86,7 +95,7 @@ class Simulation {
   std::unique_ptr<coupling::CoupledSystem> system_;  // refers to fluid_
   int interrupt_signal_ = 0;
   std::unique_ptr<RunReport> report_;  // run.json of the run under way
-  double last_checkpoint_t_ = -1.0;    // simulated time of the last checkpoint written (-1: none)
+  std::unique_ptr<Session> session_;   // the outputs and clock of the run under way
   bool output_failed_ = false;         // the last run() stopped on an output it could not write
   mutable std::vector<double> speed_scratch_;  // bulkSpeed() work space
 };

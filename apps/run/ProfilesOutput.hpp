@@ -1,0 +1,32 @@
+#pragma once
+/// @file ProfilesOutput.hpp
+/// profiles/<t>.csv: the pressure along every hull at the times output.profile_times_s.
+
+#include <string>
+#include <vector>
+
+#include "apps/case/CaseConfig.hpp"
+#include "apps/run/RunOutput.hpp"
+
+namespace slamsph::app {
+
+/// The hull pressure profile (fluid::pressureProfile, output.profile_points points evenly
+/// along the perimeter, sampled as the sensors are) of every body at each listed time, which the
+/// steps land on; schedule entry `next_profile` (the index of the next time).
+class ProfilesOutput : public RunOutput {
+ public:
+  /// Writes into `out_dir`/profiles.
+  ProfilesOutput(const CaseConfig& cfg, const std::string& out_dir);
+  void start(RunContext& c) override;
+  double nextStop(const RunClock& clk) const override;
+  void afterStep(RunContext& c) override;
+
+ private:
+  void write(double t, coupling::CoupledSystem& system) const;
+  std::string out_dir_;
+  std::vector<double> times_;
+  int points_;
+  double h0_, gravity_;
+};
+
+}  // namespace slamsph::app

@@ -1,0 +1,65 @@
+#include "apps/run/ReportOutput.hpp"
+
+#include <cmath>
+
+namespace slamsph::app {
+
+namespace {
+constexpr const char* kNext = "next_report_s";
+}
+
+ReportOutput::ReportOutput(RunReport& report, double every_s, double end_s, double wall_before_s)
+    : report_(report), every_s_(every_s), end_s_(end_s), wall_before_s_(wall_before_s) {}
+
+void ReportOutput::start(RunContext& c) {
+  c.clk.schedule[kNext] =
+      every_s_ > 0.0 ? (std::floor(c.clk.t / every_s_) + 1.0) * every_s_ : end_s_;
+}
+
+void ReportOutput::resume(RunContext& c) {
+  c.clk.schedule[kNext] = c.clk.scheduled(kNext, "next_output_s");  // older checkpoints
+}
+
+void ReportOutput::afterStep(RunContext& c) {
+  double& next = c.clk.schedule[kNext];
+  if (c.clk.t < next && c.clk.t < end_s_) return;
+  next = every_s_ > 0.0 ? next + every_s_ : end_s_;
+  fill(c, c.wall_s);
+  report_.write();
+}
+
+void ReportOutput::finish(RunContext& c) {
+  close(c, RunStatus::Completed,
+        c.clk.t >= end_s_ ? "reached the end time" : "reached time.max_steps");
+}
+
+void ReportOutput::close(RunContext& c, RunStatus status, const std::string& message) {
+  fill(c, c.now());
+  report_.figures().status = status;
+  report_.figures().message = message;
+  report_.write();
+}
+
+void ReportOutput::fill(RunContext& c, double wall) {
+  const fluid::FluidSolver& f = c.system.fluid();
+  const fluid::FluidCounters& n = f.counters();
+  RunFigures& fig = report_.figures();
+  fig.steps = c.clk.step;
+  fig.simulated_time_s = c.clk.t;
+  fig.wall_s = wall;
+  fig.particles_now = static_cast<std::int64_t>(f.particles().fluidCount());
+  fig.particles_removed = static_cast<std::int64_t>(n.removed);
+  fig.ghosts = static_cast<std::int64_t>(f.particles().ghostCount());
+  fig.particle_steps_per_s = wall > 0.0 ? c.clk.particle_steps / wall : 0.0;
+  const double segment = wall - wall_before_s_;  // the counters below cover this process only
+  fig.pair_interactions_per_s = segment > 0.0 ? n.pair_entries / segment : 0.0;
+  fig.neighbour_rebuilds = f.neighbours().builds();
+  fig.peak_memory_bytes = peakMemoryBytes();
+  fig.extra_numbers["wall_push_outs"] = static_cast<double>(n.pushed_out);
+  fig.extra_numbers["neighbour_rebuilds_inside_step"] = static_cast<double>(n.builds_inside_step);
+  fig.extra_numbers["particles_removed_mass_kg"] = n.removed_mass;
+  fig.extra_numbers["particle_force_evaluations_per_s"] =
+      segment > 0.0 ? n.particle_evaluations / segment : 0.0;
+}
+
+}  // namespace slamsph::app
