@@ -14,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "apps/case/CaseOverrides.hpp"
+#include "apps/case/CaseSchema.hpp"
 #include "apps/case/CaseValidation.hpp"
 #include "apps/case/CaseWriter.hpp"
 #include "apps/case/TableReader.hpp"
@@ -67,20 +68,7 @@ FluidBlockConfig readBlock(TableReader reader) {
 
 FluidConfig readFluid(TableReader reader) {
   FluidConfig fluid;
-  readPositive(reader, "rho0_kgm3", fluid.rho0_kgm3);
-  readPositive(reader, "c0_ms", fluid.c0_ms);
-  if (reader.read("gamma", fluid.gamma)) reader.expect(fluid.gamma > 1.0, "gamma", "a number > 1");
-  readNonNegative(reader, "p0_pa", fluid.p0_pa);
-  readPositive(reader, "h0_m", fluid.h0_m);
-  if (reader.read("h_over_dx", fluid.h_over_dx)) {
-    const bool ok = fluid.h_over_dx >= 1.0 && fluid.h_over_dx <= 3.0;
-    reader.expect(ok, "h_over_dx", "a number in [1, 3]");
-  }
-  reader.readEnum("layout", fluid.layout, layoutKindFromString, layoutKindNames());
-  if (reader.read("growth", fluid.growth)) {
-    reader.expect(fluid.growth >= 1.0 && fluid.growth <= 1.5, "growth", "a number in [1, 1.5]");
-  }
-  readNonNegative(reader, "refined_radius_m", fluid.refined_radius_m);
+  readKeys(reader, fluidKeys(), fluid);
   for (TableReader block : reader.tableArray("block"))
     fluid.blocks.push_back(readBlock(block));
   reader.finish();
@@ -94,30 +82,13 @@ void checkFluidLayout(const FluidConfig& fluid, const TableReader& reader) {
   }
 }
 
-PhysicsConfig readPhysics(TableReader reader) {
-  PhysicsConfig physics;
-  reader.read("gravity", physics.gravity);
-  readNonNegative(reader, "gravity_ms2", physics.gravity_ms2);
-  reader.read("artificial_viscosity", physics.artificial_viscosity);
-  readNonNegative(reader, "alpha", physics.alpha);
-  reader.readEnum("density_diffusion", physics.density_diffusion, densityDiffusionFromString,
-                  densityDiffusionNames());
-  readNonNegative(reader, "delta", physics.delta);
-  reader.readEnum("ghost_pressure", physics.ghost_pressure, ghostPressureRuleFromString,
-                  ghostPressureRuleNames());
-  reader.read("wall_push_out", physics.wall_push_out);
+/// A section read by its schema alone (CaseSchema.hpp).
+template <class S>
+S readSection(TableReader reader, const std::vector<Key<S>>& keys) {
+  S section;
+  readKeys(reader, keys, section);
   reader.finish();
-  return physics;
-}
-
-TankConfig readTank(TableReader reader) {
-  TankConfig tank;
-  reader.readEnum("shape", tank.shape, tankShapeFromString, tankShapeNames());
-  readPositive(reader, "width_m", tank.width_m);
-  readPositive(reader, "height_m", tank.height_m);
-  readPositive(reader, "radius_m", tank.radius_m);
-  reader.finish();
-  return tank;
+  return section;
 }
 
 DomainConfig readDomain(TableReader reader) {
@@ -142,83 +113,6 @@ DomainConfig readDomain(TableReader reader) {
   reader.expect(domain.x_max_m > domain.x_min_m, "x_max_m", above("x_min_m", domain.x_min_m));
   reader.expect(domain.y_max_m > domain.y_min_m, "y_max_m", above("y_min_m", domain.y_min_m));
   return domain;
-}
-
-TimeConfig readTime(TableReader reader) {
-  TimeConfig time;
-  readPositive(reader, "end_s", time.end_s);
-  if (reader.read("cfl", time.cfl)) {
-    reader.expect(time.cfl > 0.0 && time.cfl <= 3.0, "cfl", "a number in (0, 3]");
-  }
-  reader.readEnum("step_rule", time.step_rule, timeStepRuleFromString, timeStepRuleNames());
-  readPositive(reader, "dt_max_s", time.dt_max_s);
-  readNonNegative(reader, "max_steps", time.max_steps);
-  reader.finish();
-  return time;
-}
-
-NeighbourConfig readNeighbours(TableReader reader) {
-  NeighbourConfig neighbours;
-  readNonNegative(reader, "skin_over_h0", neighbours.skin_over_h0);
-  if (reader.read("skin_velocity_max", neighbours.skin_velocity_max)) {
-    reader.expect(neighbours.skin_velocity_max >= 1.0 && neighbours.skin_velocity_max <= 100.0,
-                  "skin_velocity_max", "a number in [1, 100]");
-  }
-  if (reader.read("sort_every", neighbours.sort_every)) {
-    reader.expect(neighbours.sort_every >= 1, "sort_every", "an integer >= 1");
-  }
-  reader.finish();
-  return neighbours;
-}
-
-LoadsConfig readLoads(TableReader reader) {
-  LoadsConfig loads;
-  if (reader.read("sampling_k", loads.sampling_k)) {
-    reader.expect(loads.sampling_k > 0.0 && loads.sampling_k <= 50.0, "sampling_k",
-                  "a number in (0, 50]");
-  }
-  reader.finish();
-  return loads;
-}
-
-OutputConfig readOutput(TableReader reader) {
-  OutputConfig output;
-  readNonNegative(reader, "fields_every_s", output.fields_every_s);
-  readNonNegative(reader, "progress_every_s", output.progress_every_s);
-  readNonNegative(reader, "bodies_every_s", output.bodies_every_s);
-  readNonNegative(reader, "checkpoint_every_s", output.checkpoint_every_s);
-  readNonNegative(reader, "checkpoint_every_wall_s", output.checkpoint_every_wall_s);
-  if (reader.read("profile_times_s", output.profile_times_s)) {
-    const auto& times = output.profile_times_s;
-    const bool non_negative =
-        std::all_of(times.begin(), times.end(), [](double t) { return t >= 0.0; });
-    reader.expect(non_negative, "profile_times_s", "an array of numbers >= 0");
-    const bool increasing = std::adjacent_find(times.begin(), times.end(), [](double a, double b) {
-                              return b <= a;
-                            }) == times.end();
-    reader.expect(increasing, "profile_times_s", "strictly increasing times");
-  }
-  if (reader.read("profile_points", output.profile_points)) {
-    reader.expect(output.profile_points >= 2, "profile_points", "an integer >= 2");
-  }
-  reader.finish();
-  return output;
-}
-
-RunConfig readRun(TableReader reader) {
-  RunConfig run;
-  readNonNegative(reader, "threads", run.threads);
-  readPositive(reader, "density_min_ratio", run.density_min_ratio);
-  readPositive(reader, "density_max_ratio", run.density_max_ratio);
-  reader.expect(run.density_min_ratio < 1.0, "density_min_ratio", "a number in (0, 1)");
-  reader.expect(run.density_max_ratio > 1.0, "density_max_ratio", "a number > 1");
-  readPositive(reader, "mach_limit", run.mach_limit);
-  readPositive(reader, "mach_limit_steps", run.mach_limit_steps);
-  readNonNegative(reader, "hull_penetration_limit_over_h", run.hull_penetration_limit_over_h);
-  readNonNegative(reader, "max_memory_gb", run.max_memory_gb);
-  reader.read("allow_overlapping_bodies", run.allow_overlapping_bodies);
-  reader.finish();
-  return run;
 }
 
 // ---- bodies and sensors ------------------------------------------------------------------------
@@ -412,14 +306,14 @@ CaseConfig readCase(const toml::table& table, const CaseSources& sources) {
   readName(root, config.name);
   const TableReader fluid = root.table("fluid");
   config.fluid = readFluid(fluid);
-  config.physics = readPhysics(root.table("physics"));
-  config.tank = readTank(root.table("tank"));
+  config.physics = readSection(root.table("physics"), physicsKeys());
+  config.tank = readSection(root.table("tank"), tankKeys());
   config.domain = readDomain(root.table("domain"));
-  config.time = readTime(root.table("time"));
-  config.neighbours = readNeighbours(root.table("neighbours"));
-  config.loads = readLoads(root.table("loads"));
-  config.output = readOutput(root.table("output"));
-  config.run = readRun(root.table("run"));
+  config.time = readSection(root.table("time"), timeKeys());
+  config.neighbours = readSection(root.table("neighbours"), neighbourKeys());
+  config.loads = readSection(root.table("loads"), loadsKeys());
+  config.output = readSection(root.table("output"), outputKeys());
+  config.run = readSection(root.table("run"), runKeys());
   std::vector<TableReader> bodies = root.tableArray("body");
   for (std::size_t i = 0; i < bodies.size(); ++i)
     config.bodies.push_back(readBody(bodies[i], i, sources.file));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "apps/case/CaseLoader.hpp"
+#include "apps/case/CaseSchema.hpp"
 
 namespace slamsph::app {
 namespace {
@@ -18,9 +19,6 @@ void writeNumber(std::ostream& out, std::string_view key, double value) {
 }
 void writeInteger(std::ostream& out, std::string_view key, long value) {
   out << key << " = " << value << '\n';
-}
-void writeBool(std::ostream& out, std::string_view key, bool value) {
-  out << key << " = " << (value ? "true" : "false") << '\n';
 }
 void writeString(std::ostream& out, std::string_view key, std::string_view value) {
   out << key << " = " << tomlQuoted(value) << '\n';
@@ -40,15 +38,7 @@ void writeStrings(std::ostream& out, std::string_view key, const std::vector<std
 
 void writeFluid(std::ostream& out, const FluidConfig& fluid) {
   out << "\n[fluid]\n";
-  writeNumber(out, "rho0_kgm3", fluid.rho0_kgm3);
-  writeNumber(out, "c0_ms", fluid.c0_ms);
-  writeNumber(out, "gamma", fluid.gamma);
-  writeNumber(out, "p0_pa", fluid.p0_pa);
-  writeNumber(out, "h0_m", fluid.h0_m);
-  writeNumber(out, "h_over_dx", fluid.h_over_dx);
-  writeString(out, "layout", toString(fluid.layout));
-  writeNumber(out, "growth", fluid.growth);
-  writeNumber(out, "refined_radius_m", fluid.refined_radius_m);
+  writeKeys(out, fluidKeys(), fluid);
   for (const FluidBlockConfig& block : fluid.blocks) {
     out << "\n[[fluid.block]]\n";
     writeNumber(out, "x_min_m", block.x_min_m);
@@ -58,24 +48,12 @@ void writeFluid(std::ostream& out, const FluidConfig& fluid) {
   }
 }
 
-void writePhysics(std::ostream& out, const PhysicsConfig& physics) {
-  out << "\n[physics]\n";
-  writeBool(out, "gravity", physics.gravity);
-  writeNumber(out, "gravity_ms2", physics.gravity_ms2);
-  writeBool(out, "artificial_viscosity", physics.artificial_viscosity);
-  writeNumber(out, "alpha", physics.alpha);
-  writeString(out, "density_diffusion", toString(physics.density_diffusion));
-  writeNumber(out, "delta", physics.delta);
-  writeString(out, "ghost_pressure", toString(physics.ghost_pressure));
-  writeBool(out, "wall_push_out", physics.wall_push_out);
-}
-
-void writeTank(std::ostream& out, const TankConfig& tank) {
-  out << "\n[tank]\n";
-  writeString(out, "shape", toString(tank.shape));
-  writeNumber(out, "width_m", tank.width_m);
-  writeNumber(out, "height_m", tank.height_m);
-  writeNumber(out, "radius_m", tank.radius_m);
+/// `[TITLE]` and every key of its schema.
+template <class S>
+void writeSection(std::ostream& out, const char* title, const std::vector<Key<S>>& keys,
+                  const S& section) {
+  out << "\n[" << title << "]\n";
+  writeKeys(out, keys, section);
 }
 
 void writeDomain(std::ostream& out, const DomainConfig& domain) {
@@ -89,38 +67,6 @@ void writeDomain(std::ostream& out, const DomainConfig& domain) {
     out << "# limits not given: the tank's bounding box enlarged by margin_m\n";
   }
   writeNumber(out, "margin_m", domain.margin_m);
-}
-
-void writeTimeNeighboursOutputRun(std::ostream& out, const CaseConfig& config) {
-  out << "\n[time]\n";
-  writeNumber(out, "end_s", config.time.end_s);
-  writeNumber(out, "cfl", config.time.cfl);
-  writeString(out, "step_rule", toString(config.time.step_rule));
-  writeNumber(out, "dt_max_s", config.time.dt_max_s);
-  writeInteger(out, "max_steps", config.time.max_steps);
-  out << "\n[neighbours]\n";
-  writeNumber(out, "skin_over_h0", config.neighbours.skin_over_h0);
-  writeNumber(out, "skin_velocity_max", config.neighbours.skin_velocity_max);
-  writeInteger(out, "sort_every", config.neighbours.sort_every);
-  out << "\n[loads]\n";
-  writeNumber(out, "sampling_k", config.loads.sampling_k);
-  out << "\n[output]\n";
-  writeNumber(out, "fields_every_s", config.output.fields_every_s);
-  writeNumber(out, "progress_every_s", config.output.progress_every_s);
-  writeNumber(out, "bodies_every_s", config.output.bodies_every_s);
-  writeNumbers(out, "profile_times_s", config.output.profile_times_s);
-  writeInteger(out, "profile_points", config.output.profile_points);
-  writeNumber(out, "checkpoint_every_s", config.output.checkpoint_every_s);
-  writeNumber(out, "checkpoint_every_wall_s", config.output.checkpoint_every_wall_s);
-  out << "\n[run]\n";
-  writeInteger(out, "threads", config.run.threads);
-  writeNumber(out, "density_min_ratio", config.run.density_min_ratio);
-  writeNumber(out, "density_max_ratio", config.run.density_max_ratio);
-  writeNumber(out, "mach_limit", config.run.mach_limit);
-  writeInteger(out, "mach_limit_steps", config.run.mach_limit_steps);
-  writeNumber(out, "hull_penetration_limit_over_h", config.run.hull_penetration_limit_over_h);
-  writeNumber(out, "max_memory_gb", config.run.max_memory_gb);
-  writeBool(out, "allow_overlapping_bodies", config.run.allow_overlapping_bodies);
 }
 
 void writeHull(std::ostream& out, const HullConfig& hull) {
@@ -205,10 +151,14 @@ std::string resolvedCaseToml(const CaseConfig& config) {
   out << "# Resolved case: every key with its value, defaults filled in (docs/case-format.md).\n";
   writeString(out, "name", config.name);
   writeFluid(out, config.fluid);
-  writePhysics(out, config.physics);
-  writeTank(out, config.tank);
+  writeSection(out, "physics", physicsKeys(), config.physics);
+  writeSection(out, "tank", tankKeys(), config.tank);
   writeDomain(out, config.domain);
-  writeTimeNeighboursOutputRun(out, config);
+  writeSection(out, "time", timeKeys(), config.time);
+  writeSection(out, "neighbours", neighbourKeys(), config.neighbours);
+  writeSection(out, "loads", loadsKeys(), config.loads);
+  writeSection(out, "output", outputKeys(), config.output);
+  writeSection(out, "run", runKeys(), config.run);
   for (const BodyConfig& body : config.bodies)
     writeBody(out, body);
   for (const SensorConfig& sensor : config.sensors)

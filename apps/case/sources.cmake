@@ -7,8 +7,10 @@ set(SLAMSPH_CASE_SOURCES
     apps/case/CaseError.cpp
     apps/case/CaseLoader.cpp
     apps/case/CaseOverrides.cpp
+    apps/case/CaseSchema.cpp
     apps/case/CaseValidation.cpp
     apps/case/CaseWriter.cpp
+    apps/case/Schema.cpp
     apps/case/TableReader.cpp)
 set(SLAMSPH_CASE_LOWER_SOURCES
     bodies/HullPolygon.cpp
