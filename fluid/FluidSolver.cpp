@@ -259,7 +259,7 @@ void FluidSolver::evaluateRates(double /*t*/) {
 }
 
 terms::TermCoefficients FluidSolver::termCoefficients() const {
-  return {prm_.alpha, prm_.delta * prm_.eos.c0};
+  return {prm_.alpha, prm_.delta * prm_.eos.c0, prm_.riemann_eta, prm_.eos.c0};
 }
 
 void FluidSolver::stageUpdate(double a, double b, double dt) {

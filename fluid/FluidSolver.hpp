@@ -35,7 +35,9 @@ struct FluidParams {
   double gravity = 0.0;  ///< |g| along −y; 0 switches gravity off [m/s^2]
   double alpha = 0.0;    ///< Monaghan α (14); 0 switches viscosity off
   double delta = 0.0;    ///< Molteni-Colagrossi δ; 0 switches density diffusion off
-  double skin = 0.0;     ///< Verlet skin [m]
+  /// Limiter η of the Zhang, Hu & Adams 2017 Riemann dissipation; 0 switches it off.
+  double riemann_eta = 0.0;
+  double skin = 0.0;  ///< Verlet skin [m]
   /// Largest skin of a fast particle as a multiple of `skin` (velocity-scaled skin, see
   /// FluidSolver::rowSkins); 1 gives every particle the same skin.
   double skin_velocity_max = 4.0;

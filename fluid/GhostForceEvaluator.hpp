@@ -67,6 +67,7 @@ struct GhostForceEvaluator {
     const double hmax = std::max(hi, hj);
     if (g.r2 >= 4.0 * hmax * hmax) return;
     const double r = std::sqrt(g.r2);
+    g.inv_r = r > 0.0 ? 1.0 / r : 0.0;  // a particle on its own image: no direction
     g.fi = CubicSplineKernel::gradFactor(r, hi);
     g.fj = hj == hi ? g.fi : CubicSplineKernel::gradFactor(r, hj);
     g.vdotr = (in.vx[i] - in.vx[j]) * g.dx + (in.vy[i] - in.vy[j]) * g.dy;

@@ -121,6 +121,7 @@ struct RateEvaluator {
     } else {
       inv_r = 1.0 / r;
     }
+    g.inv_r = inv_r;
     g.fi = CubicSplineKernel::gradFactorSelect(r, inv_r, ri.h, ri.inv_h, ri.kscale);
     g.fj = CubicSplineKernel::gradFactorSelect(r, inv_r, rj.h, rj.inv_h, rj.kscale);
     g.vdotr = (ri.vx - rj.vx) * g.dx + (ri.vy - rj.vy) * g.dy;

@@ -57,7 +57,9 @@ struct PhysicsConfig {
   bool artificial_viscosity = true;  ///< Monaghan viscosity, Oger et al. 2006 (14)
   double alpha = 0.02;               ///< Monaghan alpha [-]
   DensityDiffusion density_diffusion = DensityDiffusion::None;  ///< δ-SPH variant
-  double delta = 0.1;  ///< δ coefficient of the density diffusion [-]
+  double delta = 0.1;                ///< δ coefficient of the density diffusion [-]
+  bool riemann_dissipation = false;  ///< Zhang, Hu & Adams 2017 Riemann dissipation
+  double riemann_eta = 3.0;          ///< its limiter η [-]
   GhostPressureRule ghost_pressure = GhostPressureRule::Copy;  ///< ghost pressure rule
   bool wall_push_out = true;  ///< put particles that crossed a tank wall or a hull back
 };

@@ -47,6 +47,14 @@ const std::vector<Key<PhysicsConfig>>& physicsKeys() {
              "density diffusion added to continuity: none (Oger et al. 2006 (18)) or Molteni & "
              "Colagrossi 2009"),
       number("delta", &S::delta, "–", nonNegative(), "δ coefficient of the density diffusion"),
+      flag("riemann_dissipation", &S::riemann_dissipation,
+           "the dissipation of the low-dissipation Riemann solver of Zhang, Hu & Adams 2017 in "
+           "the momentum equation: an approaching pair gets the interface pressure β ρ_i ρ_j "
+           "ΔU/(ρ_i + ρ_j), ΔU its approach speed, β = min(η ΔU, c₀) "
+           "(fluid/terms/RiemannDissipationZhang2017.hpp); an alternative to "
+           "`artificial_viscosity` (both may be on)"),
+      number("riemann_eta", &S::riemann_eta, "–", positive(),
+             "limiter η of the Riemann dissipation (3 in Zhang et al. 2017)"),
       choice("ghost_pressure", &S::ghost_pressure, ghostPressureRuleFromString,
              ghostPressureRuleNames(),
              "ghost pressure: copied from the source, Oger et al. 2006 (30), or plus ρ g "

@@ -15,6 +15,7 @@ fluid::FluidParams fluidParams(const CaseConfig& cfg) {
   prm.delta = cfg.physics.density_diffusion == DensityDiffusion::MolteniColagrossi
                   ? cfg.physics.delta
                   : 0.0;
+  prm.riemann_eta = cfg.physics.riemann_dissipation ? cfg.physics.riemann_eta : 0.0;
   prm.wall_push_out = cfg.physics.wall_push_out;
   prm.ghost_pressure = cfg.physics.ghost_pressure == GhostPressureRule::Hydrostatic
                            ? fluid::GhostPressure::Hydrostatic

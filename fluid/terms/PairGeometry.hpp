@@ -6,8 +6,10 @@ namespace slamsph::fluid::terms {
 
 /// Coefficients of the optional terms, read from the fluid parameters once per evaluation.
 struct TermCoefficients {
-  double alpha = 0.0;     ///< Monaghan viscosity α, Oger et al. 2006 (14)
-  double delta_c0 = 0.0;  ///< δ·c0 of the Molteni & Colagrossi 2009 density diffusion [m/s]
+  double alpha = 0.0;        ///< Monaghan viscosity α, Oger et al. 2006 (14)
+  double delta_c0 = 0.0;     ///< δ·c0 of the Molteni & Colagrossi 2009 density diffusion [m/s]
+  double riemann_eta = 0.0;  ///< limiter η of the Zhang et al. 2017 dissipation (0: off) [-]
+  double c0 = 0.0;           ///< reference sound speed [m/s]
 };
 
 /// Geometry and kinematics of one pair, x_ij = x_i − x_j, v_ij = v_i − v_j. `fi` and `fj` are
@@ -16,6 +18,7 @@ struct TermCoefficients {
 struct PairGeometry {
   double dx = 0.0, dy = 0.0;  ///< x_ij [m]
   double r2 = 0.0;            ///< |x_ij|² [m^2]
+  double inv_r = 0.0;         ///< 1/|x_ij| [1/m]
   double hb = 0.0;            ///< h̄ [m]
   double inv_den = 0.0;       ///< 1/(r² + 0.01·h̄²) [1/m^2]
   double fi = 0.0, fj = 0.0;  ///< kernel gradient factors at h_i, h_j [1/m^4]

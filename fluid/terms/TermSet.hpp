@@ -8,6 +8,7 @@
 #include "fluid/terms/MonaghanViscosity14.hpp"
 #include "fluid/terms/PairGeometry.hpp"
 #include "fluid/terms/PressureGradient26.hpp"
+#include "fluid/terms/RiemannDissipationZhang2017.hpp"
 
 namespace slamsph::fluid::terms {
 
@@ -15,7 +16,8 @@ namespace slamsph::fluid::terms {
 using AlwaysOn = TermList<Continuity18, PressureGradient26>;
 /// Optional terms, each on when its `enabled(coefficients)` holds. A new term is added here.
 /// Each combination is its own compiled loop (2^n of them), so a term that is off costs nothing.
-using Optional = TermList<MonaghanViscosity14, DensityDiffusionMolteni2009>;
+using Optional =
+    TermList<MonaghanViscosity14, DensityDiffusionMolteni2009, RiemannDissipationZhang2017>;
 
 namespace detail {
 template <class On, class Rest>

@@ -79,6 +79,8 @@ inline void expectSameCase(const CaseConfig& a, const CaseConfig& b) {
   EXPECT_EQ(a.physics.alpha, b.physics.alpha);
   EXPECT_EQ(a.physics.density_diffusion, b.physics.density_diffusion);
   EXPECT_EQ(a.physics.delta, b.physics.delta);
+  EXPECT_EQ(a.physics.riemann_dissipation, b.physics.riemann_dissipation);
+  EXPECT_EQ(a.physics.riemann_eta, b.physics.riemann_eta);
   EXPECT_EQ(a.physics.ghost_pressure, b.physics.ghost_pressure);
   EXPECT_EQ(a.tank.shape, b.tank.shape);
   EXPECT_EQ(a.tank.width_m, b.tank.width_m);

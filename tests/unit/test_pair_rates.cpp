@@ -1,6 +1,7 @@
 /// The vectorised pair loop gives the rates of a plain O(N²) evaluation of Oger et al. 2006
-/// (18), (26), (14) and the Molteni-Colagrossi density diffusion (a faster loop must give the
-/// same rates).
+/// (18), (26), (14), the Molteni-Colagrossi density diffusion and the Riemann dissipation of
+/// Zhang, Hu & Adams 2017, each as its paper writes it, in every combination (a faster loop
+/// must give the same rates); the Riemann dissipation conserves momentum and only dissipates.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -64,9 +65,18 @@ Rates bruteForce(const ParticleSet& p, const FluidParams& prm) {
         const double mu = hb * vdotr / den;
         pi_ij = -prm.alpha * 0.5 * (p.c[i] + p.c[j]) * mu / (0.5 * (p.rho[i] + p.rho[j]));
       }
+      // Zhang et al. 2017: P_d = β ρ_L ρ_R ΔU/(ρ_L + ρ_R), ΔU = (v_i − v_j)·e_ij with e_ij
+      // from i to j, β = min(η max(ΔU, 0), c0), in −2 m_j P_d/(ρ_i ρ_j) ∇W̄.
+      double riemann = 0.0;
+      if (prm.riemann_eta > 0.0) {
+        const double du = -vdotr / dist;
+        const double beta = std::min(prm.riemann_eta * std::max(du, 0.0), prm.eos.c0);
+        const double pd = beta * p.rho[i] * p.rho[j] * du / (p.rho[i] + p.rho[j]);
+        riemann = 2.0 * pd / (p.rho[i] * p.rho[j]) * 0.5 * (fi + fj);
+      }
       // (26): −Σ m_j (P_i/ρ_i² ∇W(h_i) + P_j/ρ_j² ∇W(h_j) + Π_ij ∇W̄).
       const double coef = p.p[i] / (p.rho[i] * p.rho[i]) * fi +
-                          p.p[j] / (p.rho[j] * p.rho[j]) * fj + pi_ij * 0.5 * (fi + fj);
+                          p.p[j] / (p.rho[j] * p.rho[j]) * fj + pi_ij * 0.5 * (fi + fj) + riemann;
       r.ax[i] -= p.m[j] * coef * dx;
       r.ay[i] -= p.m[j] * coef * dy;
     }
@@ -76,11 +86,12 @@ Rates bruteForce(const ParticleSet& p, const FluidParams& prm) {
 }
 
 /// Largest |solver − brute force| of each rate, relative to the largest |brute force| of it.
-void expectSameRates(double alpha, double delta, double gravity) {
+void expectSameRates(double alpha, double delta, double gravity, double riemann_eta = 0.0) {
   FluidParams prm;
   prm.eos = {1000.0, 30.0, 7.0, 0.0};
   prm.alpha = alpha;
   prm.delta = delta;
+  prm.riemann_eta = riemann_eta;
   prm.gravity = gravity;
   prm.skin = 0.003;
   FluidSolver solver(prm, cloud(), WallSet{});
@@ -98,7 +109,8 @@ void expectSameRates(double alpha, double delta, double gravity) {
     // Same terms, different summation order and FMA contraction: round-off of ~30 terms of
     // mixed sign, each ≤ the largest rate; 1e-11 of the largest rate is far above that and
     // far below any missing or doubled pair (≥ 1e-3 of it).
-    EXPECT_LT(err, 1e-11 * scale) << "rate " << q << " alpha " << alpha << " delta " << delta;
+    EXPECT_LT(err, 1e-11 * scale) << "rate " << q << " alpha " << alpha << " delta " << delta
+                                  << " eta " << riemann_eta;
   }
 }
 
@@ -118,4 +130,41 @@ TEST(PairRates, ViscosityWithoutDiffusionMatchesBruteForce) {
 
 TEST(PairRates, DiffusionWithoutViscosityMatchesBruteForce) {
   expectSameRates(0.0, 0.1, 0.0);
+}
+
+TEST(PairRates, RiemannDissipationMatchesBruteForce) {
+  expectSameRates(0.0, 0.0, 0.0, 3.0);
+  // η = 10: the fastest pairs (approach speeds up to ~5 m/s) reach the limiter's cap c0 = 30.
+  expectSameRates(0.0, 0.0, 0.0, 10.0);
+}
+
+TEST(PairRates, EveryTermTogetherMatchesBruteForce) {
+  expectSameRates(0.1, 0.1, 9.81, 3.0);
+}
+
+TEST(PairRates, RiemannDissipationConservesMomentumAndDissipates) {
+  // Its share of the rates (with it minus without) on the cloud: Σ m_i a_i = 0, as the term is
+  // antisymmetric in (i, j), and Σ m_i v_i·a_i < 0, as it acts only against approach.
+  FluidParams prm;
+  prm.eos = {1000.0, 30.0, 7.0, 0.0};
+  prm.skin = 0.003;
+  FluidSolver off(prm, cloud(), WallSet{});
+  off.evaluateRates(0.0);
+  prm.riemann_eta = 3.0;
+  FluidSolver on(prm, cloud(), WallSet{});
+  on.evaluateRates(0.0);
+  const ParticleSet& p = on.particles();
+  double px = 0.0, py = 0.0, power = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < p.fluidCount(); ++i) {
+    const double ax = on.ax()[i] - off.ax()[i], ay = on.ay()[i] - off.ay()[i];
+    px += p.m[i] * ax;
+    py += p.m[i] * ay;
+    power += p.m[i] * (p.vx[i] * ax + p.vy[i] * ay);
+    scale += p.m[i] * std::hypot(ax, ay);
+  }
+  ASSERT_GT(scale, 0.0);
+  // Round-off of the pair sums only: 1e-10 of Σ m|a| is far below one unmatched pair.
+  EXPECT_LT(std::abs(px), 1e-10 * scale);
+  EXPECT_LT(std::abs(py), 1e-10 * scale);
+  EXPECT_LT(power, 0.0);
 }
