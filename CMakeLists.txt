@@ -17,7 +17,12 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
-find_package(DART 6.12 REQUIRED COMPONENTS dart CONFIG)
+# DART hosts the rigid bodies by default; without it (SLAMSPH_WITH_DART=OFF, or not installed)
+# the build has the library-free Newton-Euler backend only (coupling/BodyDynamics.hpp).
+option(SLAMSPH_WITH_DART "Build the DART rigid-body backend" ON)
+if(SLAMSPH_WITH_DART)
+  find_package(DART 6.12 REQUIRED COMPONENTS dart CONFIG)
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-unknown-pragmas)
 
@@ -39,15 +44,17 @@ if(SLAMSPH_NATIVE)
   target_compile_options(slamsph_fluid PRIVATE -march=native)
 endif()
 
-# coupling: body interface, the DART backend (the only TU that includes DART), coupled RK3.
-file(GLOB SLAMSPH_COUPLING_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/coupling/*.cpp)
-if(SLAMSPH_COUPLING_SRC)
-  add_library(slamsph_coupling STATIC ${SLAMSPH_COUPLING_SRC})
-  target_include_directories(slamsph_coupling PUBLIC ${CMAKE_SOURCE_DIR})
-  target_link_libraries(slamsph_coupling PUBLIC slamsph_fluid slamsph_bodies PRIVATE dart)
-else()
-  add_library(slamsph_coupling INTERFACE)
-  target_link_libraries(slamsph_coupling INTERFACE slamsph_fluid slamsph_bodies)
+# coupling: body interface, its backends (DART in one translation unit), coupled RK3.
+add_library(slamsph_coupling STATIC
+            coupling/BodyDynamics.cpp coupling/CoupledSystem.cpp coupling/ImposedMotion.cpp
+            coupling/NewtonEulerBodyDynamics.cpp coupling/RigidBodyStepper.cpp)
+target_include_directories(slamsph_coupling PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(slamsph_coupling PUBLIC slamsph_fluid slamsph_bodies)
+if(SLAMSPH_WITH_DART)
+  target_sources(slamsph_coupling PRIVATE coupling/DartBodyDynamics.cpp)
+  target_link_libraries(slamsph_coupling PRIVATE dart)
+  set_source_files_properties(coupling/BodyDynamics.cpp PROPERTIES COMPILE_DEFINITIONS
+                              SLAMSPH_HAVE_DART)
 endif()
 
 # apps/: case, scene, io, run, study, and the CLI (apps/CMakeLists.txt).

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "coupling/BodyState.hpp"
 
@@ -33,11 +34,26 @@ struct RigidBodySpec {
   std::string name = "body";        ///< name, for messages and the backend's skeleton
 };
 
-/// A body simulated by DART as a forward-dynamics oracle (coupling/DartBodyDynamics.cpp).
-/// Every DofSet is supported: {y} or {x} a prismatic joint, {theta} a revolute joint about G,
-/// {x, y} a 2-D translational joint, {x, y, theta} a planar joint, {x or y, theta} a
-/// prismatic-revolute chain. Throws std::invalid_argument unless mass and inertia are finite
-/// and positive, gravity is finite and non-negative and at least one DOF is free.
-std::unique_ptr<BodyDynamics> makeDartBody(const RigidBodySpec& spec);
+/// Throws std::invalid_argument unless mass and inertia are finite and positive, gravity is
+/// finite and non-negative and at least one DOF is free; every backend checks this first.
+void validateRigidBodySpec(const RigidBodySpec& spec);
+
+/// The libraries that can host a rigid body. Each is one translation unit behind
+/// BodyDynamics; all of them pass the same contract (tests/unit/test_body_dynamics.cpp).
+enum class BodyBackend {
+  /// DART 6 (coupling/DartBodyDynamics.cpp): a skeleton per DOF set, forward dynamics only.
+  Dart,
+  /// The planar Newton-Euler equations about G written out (coupling/NewtonEulerBodyDynamics):
+  /// m·a_G = F + m·g, I_G·θ'' = M_G on the free DOFs, no library.
+  NewtonEuler
+};
+
+/// The backends this build has (DART is optional: without it only NewtonEuler), in the order
+/// Dart, NewtonEuler.
+std::vector<BodyBackend> availableBodyBackends();
+
+/// A body hosted by `backend`. Throws std::invalid_argument for an invalid spec and
+/// std::runtime_error for a backend this build does not have.
+std::unique_ptr<BodyDynamics> makeBodyDynamics(BodyBackend backend, const RigidBodySpec& spec);
 
 }  // namespace slamsph::coupling

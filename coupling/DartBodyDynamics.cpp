@@ -38,30 +38,10 @@
 #include <dart/dynamics/Skeleton.hpp>
 #include <dart/dynamics/TranslationalJoint2D.hpp>
 
-#include "coupling/BodyDynamics.hpp"
+#include "coupling/DartBodyDynamics.hpp"
 
 namespace slamsph::coupling {
 namespace {
-
-/// Throws std::invalid_argument unless the spec describes a body DART can simulate.
-void validate(const RigidBodySpec& spec) {
-  const std::string who = "rigid body '" + spec.name + "': ";
-  if (!std::isfinite(spec.mass_kg_per_m) || spec.mass_kg_per_m <= 0.0) {
-    throw std::invalid_argument(who + "mass per unit length must be finite and positive, got " +
-                                std::to_string(spec.mass_kg_per_m));
-  }
-  if (!std::isfinite(spec.inertia_kgm2_per_m) || spec.inertia_kgm2_per_m <= 0.0) {
-    throw std::invalid_argument(who + "moment of inertia must be finite and positive, got " +
-                                std::to_string(spec.inertia_kgm2_per_m));
-  }
-  if (!std::isfinite(spec.gravity_ms2) || spec.gravity_ms2 < 0.0) {
-    throw std::invalid_argument(who + "gravity must be finite and non-negative, got " +
-                                std::to_string(spec.gravity_ms2));
-  }
-  if (spec.dofs.empty()) {
-    throw std::invalid_argument(who + "at least one degree of freedom must be free");
-  }
-}
 
 /// Inertia of a body with its centre of mass at the body-frame origin G.
 dart::dynamics::Inertia inertiaAtOrigin(double mass, double moment) {
@@ -172,7 +152,7 @@ class DartBodyDynamics final : public BodyDynamics {
 }  // namespace
 
 std::unique_ptr<BodyDynamics> makeDartBody(const RigidBodySpec& spec) {
-  validate(spec);
+  validateRigidBodySpec(spec);
   return std::make_unique<DartBodyDynamics>(spec);
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "coupling/BodyDynamics.hpp"
+
 namespace slamsph::app {
 
 /// A rectangle of fluid filled with a Cartesian lattice, hydrostatic below its top
@@ -175,8 +177,10 @@ struct BodyConfig {
   double density_kgm3 = 0.0;        ///< uniform section density, when mass or inertia is not given
   BodyMode mode = BodyMode::Fixed;  ///< fixed, imposed or free
   std::vector<std::string> dofs{"y"};  ///< free degrees of freedom: "x", "y", "theta"
-  double vx_ms = 0.0;                  ///< initial (free) or constant (imposed) velocity of G [m/s]
-  double vy_ms = 0.0;                  ///< initial (free) or constant (imposed) velocity of G [m/s]
+  /// Library that hosts a free body (`backend = "dart" | "newton_euler"`).
+  coupling::BodyBackend backend = coupling::BodyBackend::Dart;
+  double vx_ms = 0.0;        ///< initial (free) or constant (imposed) velocity of G [m/s]
+  double vy_ms = 0.0;        ///< initial (free) or constant (imposed) velocity of G [m/s]
   double omega_degs = 0.0;   ///< initial (free) or constant (imposed) angular velocity [deg/s]
   std::string velocity_csv;  ///< imposed: velocity time series (relative to the case file)
   bool velocity_csv_down_positive = true;  ///< imposed CSV with 2 columns: V > 0 means downwards

@@ -40,6 +40,10 @@ constexpr std::array<std::pair<HullShapeKind, std::string_view>, 3> kHullShapeNa
     {HullShapeKind::Polygon, "polygon"},
 }};
 
+constexpr std::array<std::pair<coupling::BodyBackend, std::string_view>, 2> kBodyBackendNames{{
+    {coupling::BodyBackend::Dart, "dart"},
+    {coupling::BodyBackend::NewtonEuler, "newton_euler"},
+}};
 constexpr std::array<std::pair<BodyMode, std::string_view>, 3> kBodyModeNames{{
     {BodyMode::Fixed, "fixed"},
     {BodyMode::Imposed, "imposed"},
@@ -112,6 +116,9 @@ std::string_view toString(TimeStepRule rule) {
 std::string_view toString(HullShapeKind shape) {
   return nameOf(kHullShapeNames, shape);
 }
+std::string_view toString(coupling::BodyBackend backend) {
+  return nameOf(kBodyBackendNames, backend);
+}
 std::string_view toString(BodyMode mode) {
   return nameOf(kBodyModeNames, mode);
 }
@@ -144,6 +151,9 @@ std::optional<TimeStepRule> timeStepRuleFromString(std::string_view name) {
 std::optional<HullShapeKind> hullShapeKindFromString(std::string_view name) {
   return valueOf<HullShapeKind>(kHullShapeNames, name);
 }
+std::optional<coupling::BodyBackend> bodyBackendFromString(std::string_view name) {
+  return valueOf<coupling::BodyBackend>(kBodyBackendNames, name);
+}
 std::optional<BodyMode> bodyModeFromString(std::string_view name) {
   return valueOf<BodyMode>(kBodyModeNames, name);
 }
@@ -174,6 +184,9 @@ std::vector<std::string> timeStepRuleNames() {
 }
 std::vector<std::string> hullShapeKindNames() {
   return namesOf(kHullShapeNames);
+}
+std::vector<std::string> bodyBackendNames() {
+  return namesOf(kBodyBackendNames);
 }
 std::vector<std::string> bodyModeNames() {
   return namesOf(kBodyModeNames);

@@ -24,6 +24,9 @@ std::string_view toString(TimeStepRule rule);
 /// Case-file name of a hull shape: "wedge", "cylinder" or "polygon".
 std::string_view toString(HullShapeKind shape);
 /// Case-file name of a body mode: "fixed", "imposed" or "free".
+/// The case-file name of a body backend ("dart", "newton_euler").
+std::string_view toString(coupling::BodyBackend backend);
+/// The case-file name of a body mode.
 std::string_view toString(BodyMode mode);
 /// Case-file name of a sensor method: "sampling" or "kernel".
 std::string_view toString(SensorMethodConfig method);
@@ -45,6 +48,9 @@ std::optional<TimeStepRule> timeStepRuleFromString(std::string_view name);
 /// The hull shape spelled `name`, or nothing.
 std::optional<HullShapeKind> hullShapeKindFromString(std::string_view name);
 /// The body mode spelled `name`, or nothing.
+/// The body backend named `name`, if any.
+std::optional<coupling::BodyBackend> bodyBackendFromString(std::string_view name);
+/// The body mode named `name`, if any.
 std::optional<BodyMode> bodyModeFromString(std::string_view name);
 /// The sensor method spelled `name`, or nothing.
 std::optional<SensorMethodConfig> sensorMethodFromString(std::string_view name);
@@ -66,6 +72,9 @@ std::vector<std::string> timeStepRuleNames();
 /// Every case-file name of HullShapeKind, in declaration order.
 std::vector<std::string> hullShapeKindNames();
 /// Every case-file name of BodyMode, in declaration order.
+/// Names of the body backends.
+std::vector<std::string> bodyBackendNames();
+/// Names of the body modes.
 std::vector<std::string> bodyModeNames();
 /// Every case-file name of SensorMethodConfig, in declaration order.
 std::vector<std::string> sensorMethodNames();

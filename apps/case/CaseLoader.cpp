@@ -189,6 +189,13 @@ void checkDofs(const TableReader& reader, const std::vector<std::string>& dofs) 
 /// A free body needs a mass, and an inertia when it may rotate.
 void checkFreeBody(const BodyConfig& body, const TableReader& reader) {
   if (body.mode != BodyMode::Free) return;
+  const std::vector<coupling::BodyBackend> have = coupling::availableBodyBackends();
+  if (std::find(have.begin(), have.end(), body.backend) == have.end()) {
+    std::string message = "backend ";
+    message += tomlQuoted(toString(body.backend));
+    message += " is not in this build (built without DART): use \"newton_euler\"";
+    reader.fail("backend", message);
+  }
   if (body.dofs.empty()) {
     reader.fail("dofs", "mode \"free\" needs at least one of \"x\", \"y\", \"theta\"");
   }
@@ -225,6 +232,7 @@ BodyConfig readBody(TableReader reader, std::size_t index, const std::string& ca
   readNonNegative(reader, "density_kgm3", body.density_kgm3);
   reader.readEnum("mode", body.mode, bodyModeFromString, bodyModeNames());
   if (reader.read("dofs", body.dofs)) checkDofs(reader, body.dofs);
+  reader.readEnum("backend", body.backend, bodyBackendFromString, bodyBackendNames());
   reader.read("vx_ms", body.vx_ms);
   reader.read("vy_ms", body.vy_ms);
   reader.read("omega_degs", body.omega_degs);

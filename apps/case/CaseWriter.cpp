@@ -98,6 +98,7 @@ void writeBody(std::ostream& out, const BodyConfig& body) {
   writeNumber(out, "density_kgm3", body.density_kgm3);
   writeString(out, "mode", toString(body.mode));
   writeStrings(out, "dofs", body.dofs);
+  writeString(out, "backend", toString(body.backend));
   writeNumber(out, "vx_ms", body.vx_ms);
   writeNumber(out, "vy_ms", body.vy_ms);
   writeNumber(out, "omega_degs", body.omega_degs);

@@ -16,6 +16,8 @@ set(SLAMSPH_CASE_LOWER_SOURCES
     bodies/HullPolygon.cpp
     bodies/HullShapes.cpp
     bodies/MassProperties.cpp
+    coupling/BodyDynamics.cpp
     coupling/ImposedMotion.cpp
+    coupling/NewtonEulerBodyDynamics.cpp
     fluid/HullSampling.cpp
     fluid/PressureSensor.cpp)

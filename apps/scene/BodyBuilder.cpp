@@ -48,7 +48,7 @@ coupling::CoupledBody buildBody(const BodyConfig& b, double gravity_ms2) {
       spec.gravity_ms2 = gravity_ms2;
       spec.dofs = coupling::parseDofSet(b.dofs);
       spec.name = b.name;
-      body.dynamics = coupling::makeDartBody(spec);
+      body.dynamics = coupling::makeBodyDynamics(b.backend, spec);
       // Velocities of locked degrees of freedom stay zero.
       if (!spec.dofs.contains(coupling::Dof::X)) body.state.vx = 0.0;
       if (!spec.dofs.contains(coupling::Dof::Y)) body.state.vy = 0.0;

@@ -37,6 +37,7 @@ inline void expectSameBody(const BodyConfig& a, const BodyConfig& b) {
   EXPECT_EQ(a.density_kgm3, b.density_kgm3);
   EXPECT_EQ(a.mode, b.mode);
   EXPECT_EQ(a.dofs, b.dofs);
+  EXPECT_EQ(a.backend, b.backend);
   EXPECT_EQ(a.vx_ms, b.vx_ms);
   EXPECT_EQ(a.vy_ms, b.vy_ms);
   EXPECT_EQ(a.omega_degs, b.omega_degs);

@@ -46,7 +46,8 @@ double fallAndCompare(coupling::DofSet dofs) {
   const double g = 9.81, y0 = 1.3, v0 = -0.7, vx0 = 0.4;
   coupling::CoupledBody body{"c", bodies::makeCylinder(0.1, 32)};
   body.mode = coupling::MotionMode::Free;
-  body.dynamics = coupling::makeDartBody({60.0, 0.3, g, dofs, "c"});
+  body.dynamics = coupling::makeBodyDynamics(coupling::availableBodyBackends().front(),
+                                             {60.0, 0.3, g, dofs, "c"});
   body.state = {0.0, y0, 0.0, dofs.contains(coupling::Dof::X) ? vx0 : 0.0, v0, 0.0};
   DryBodyScene scene(std::move(body), y0);
   coupling::CoupledSystem& sys = scene.system();
@@ -85,7 +86,8 @@ double springError(int steps) {
   const double w = std::sqrt(k / m), y_rest = y_eq - m * g / k;
   coupling::CoupledBody body{"spring", bodies::makeCylinder(0.05, 16)};
   body.mode = coupling::MotionMode::Free;
-  body.dynamics = coupling::makeDartBody({m, 0.01, g, coupling::DofSet{coupling::Dof::Y}, "s"});
+  body.dynamics = coupling::makeBodyDynamics(coupling::availableBodyBackends().front(),
+                                             {m, 0.01, g, coupling::DofSet{coupling::Dof::Y}, "s"});
   body.state = {0.0, y0, 0.0, 0.0, 0.0, 0.0};
   body.external = [=](double, const coupling::BodyState& s) {
     return coupling::BodyWrench{0.0, -k * (s.y - y_eq), 0.0};

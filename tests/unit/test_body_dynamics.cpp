@@ -1,8 +1,13 @@
-/// The DART rigid-body oracle and its RK3 adaptor (coupling/): free fall, moments, springs.
+/// The contract every rigid-body backend passes (coupling/BodyDynamics.hpp), with the RK3
+/// adaptor: spec checks, gravity only in a_y, a pure moment spins up at α = M/I, an offset force
+/// gives its moment, a constant wrench is integrated exactly (RK3 is exact for a quadratic), a
+/// free fall follows the ballistic law, and a spring converges at third order. Run for each
+/// backend this build has (DART and the Newton-Euler equations).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -14,11 +19,12 @@
 
 namespace {
 using slamsph::coupling::BodyAcceleration;
+using slamsph::coupling::BodyBackend;
+using slamsph::coupling::BodyDynamics;
 using slamsph::coupling::BodyState;
 using slamsph::coupling::BodyWrench;
 using slamsph::coupling::Dof;
 using slamsph::coupling::DofSet;
-using slamsph::coupling::makeDartBody;
 using slamsph::coupling::RigidBodySpec;
 using slamsph::coupling::RigidBodyStepper;
 
@@ -52,6 +58,15 @@ void expectRel(double actual, double expected, double rel, double scale, DofSet 
       << what << " for dofs {" << toString(dofs) << "}: " << actual << " vs " << expected;
 }
 
+/// Every test below runs once per backend of the build.
+class BodyDynamicsContract : public ::testing::TestWithParam<BodyBackend> {
+ protected:
+  /// A body of the backend under test.
+  std::unique_ptr<BodyDynamics> make(const RigidBodySpec& s) const {
+    return slamsph::coupling::makeBodyDynamics(GetParam(), s);
+  }
+};
+
 }  // namespace
 
 TEST(DofSet, ParsesNames) {
@@ -66,27 +81,27 @@ TEST(DofSet, ParsesNames) {
   EXPECT_EQ(toString(DofSet::all()), "x, y, theta");
 }
 
-TEST(DartBody, RejectsInvalidSpecs) {
+TEST_P(BodyDynamicsContract, RejectsInvalidSpecs) {
   RigidBodySpec s = spec(DofSet::all());
   s.mass_kg_per_m = 0.0;
-  EXPECT_THROW(makeDartBody(s), std::invalid_argument);
+  EXPECT_THROW(make(s), std::invalid_argument);
   s = spec(DofSet::all());
   s.inertia_kgm2_per_m = -1.0;
-  EXPECT_THROW(makeDartBody(s), std::invalid_argument);
+  EXPECT_THROW(make(s), std::invalid_argument);
   s = spec(DofSet::all());
   s.mass_kg_per_m = std::nan("");
-  EXPECT_THROW(makeDartBody(s), std::invalid_argument);
+  EXPECT_THROW(make(s), std::invalid_argument);
   s = spec(DofSet::all());
   s.gravity_ms2 = -9.81;
-  EXPECT_THROW(makeDartBody(s), std::invalid_argument);
-  EXPECT_THROW(makeDartBody(spec(DofSet{})), std::invalid_argument);
+  EXPECT_THROW(make(s), std::invalid_argument);
+  EXPECT_THROW(make(spec(DofSet{})), std::invalid_argument);
 }
 
 // Gravity enters a_y only; x and θ see nothing, whatever the pose and the velocities.
-TEST(DartBody, GravityOnlyInAy) {
+TEST_P(BodyDynamicsContract, GravityOnlyInAy) {
   const BodyState s{0.3, -1.2, 0.8, 1.5, -2.0, 3.0};
   for (DofSet dofs : allDofSets()) {
-    auto body = makeDartBody(spec(dofs));
+    auto body = make(spec(dofs));
     const BodyAcceleration a = body->accelerations(s, BodyWrench{});
     const double ay = dofs.contains(Dof::Y) ? -kG : 0.0;
     // Round-off only: one articulated-body pass on O(1) numbers.
@@ -97,12 +112,12 @@ TEST(DartBody, GravityOnlyInAy) {
 }
 
 // θ'' = M/I_G (Oger et al. 2006 §5), with no gyroscopic coupling into x, y in the plane.
-TEST(DartBody, PureMomentGivesAlphaEqualsMOverI) {
+TEST_P(BodyDynamicsContract, PureMomentGivesAlphaEqualsMOverI) {
   const double m_z = 3.2;
   const BodyState s{0.3, -1.2, 0.8, 1.5, -2.0, 3.0};
   for (DofSet dofs : {DofSet::all(), DofSet{Dof::Theta}, DofSet{Dof::Y, Dof::Theta}}) {
     const RigidBodySpec sp = spec(dofs, 0.0);
-    auto body = makeDartBody(sp);
+    auto body = make(sp);
     const BodyAcceleration a = body->accelerations(s, BodyWrench{0.0, 0.0, m_z});
     const double expected = m_z / sp.inertia_kgm2_per_m;
     // Round-off only: one articulated-body pass.
@@ -113,13 +128,13 @@ TEST(DartBody, PureMomentGivesAlphaEqualsMOverI) {
 }
 
 // A force F at the world point G + r is F plus the moment r × F about G.
-TEST(DartBody, OffsetForceGivesMatchingAngularAcceleration) {
+TEST_P(BodyDynamicsContract, OffsetForceGivesMatchingAngularAcceleration) {
   const double fx = 4.0, fy = -7.5, rx = 0.35, ry = -0.2;
   const BodyWrench w{fx, fy, rx * fy - ry * fx};
   const BodyState s{0.1, 0.2, -0.6, 0.0, 0.0, 1.0};
   for (DofSet dofs : {DofSet::all(), DofSet{Dof::Theta}}) {
     const RigidBodySpec sp = spec(dofs);
-    auto body = makeDartBody(sp);
+    auto body = make(sp);
     const BodyAcceleration a = body->accelerations(s, w);
     const double m = sp.mass_kg_per_m, inertia = sp.inertia_kgm2_per_m;
     const double alpha = (rx * fy - ry * fx) / inertia;
@@ -137,14 +152,14 @@ TEST(DartBody, OffsetForceGivesMatchingAngularAcceleration) {
 
 // Free fall under a constant wrench: each coordinate is quadratic in t, which RK3 integrates
 // exactly, so x, y, θ and their rates match the closed form to round-off, for every DOF set.
-TEST(DartBody, ConstantWrenchFreeFallIsExactWithRk3) {
+TEST_P(BodyDynamicsContract, ConstantWrenchFreeFallIsExactWithRk3) {
   const BodyWrench w{1.7, -0.9, 0.45};
   const BodyState free0{0.5, 10.0, 0.2, 0.8, 0.4, -1.1};
   const double dt = 0.01;
   const int steps = 100;
   for (DofSet dofs : allDofSets()) {
     const RigidBodySpec sp = spec(dofs);
-    auto body = makeDartBody(sp);
+    auto body = make(sp);
     // Constrained DOFs start at rest (their accelerations are 0 by contract).
     BodyState s0 = free0;
     if (!dofs.contains(Dof::X)) s0.vx = 0.0;
@@ -180,9 +195,9 @@ TEST(DartBody, ConstantWrenchFreeFallIsExactWithRk3) {
 }
 
 // The free fall without any load: y = y0 + v0·t − g·t²/2 in 1 and 3 DOF.
-TEST(DartBody, FreeFallMatchesBallisticLaw) {
+TEST_P(BodyDynamicsContract, FreeFallMatchesBallisticLaw) {
   for (DofSet dofs : {DofSet{Dof::Y}, DofSet::all()}) {
-    auto body = makeDartBody(spec(dofs));
+    auto body = make(spec(dofs));
     const double y0 = 2.0, v0 = 3.0, dt = 0.005;
     RigidBodyStepper stepper(*body, {}, BodyState{0.0, y0, 0.0, 0.0, v0, 0.0});
     for (int k = 0; k < 200; ++k)
@@ -199,13 +214,13 @@ TEST(DartBody, FreeFallMatchesBallisticLaw) {
 
 namespace {
 /// |y(T) − y_exact(T)| for a heave spring fy = −k(y − y_eq), N RK3 steps.
-double springError(double g, int steps) {
+double springError(BodyBackend backend, double g, int steps) {
   RigidBodySpec sp = spec(DofSet{Dof::Y}, g);
   const double m = sp.mass_kg_per_m;
   const double omega_n = 2.0 * std::numbers::pi;  // natural frequency [rad/s]
   const double k = m * omega_n * omega_n;
   const double y_eq = 0.5, y0 = 0.8, v0 = -0.3, t_end = 1.5;
-  auto body = makeDartBody(sp);
+  auto body = slamsph::coupling::makeBodyDynamics(backend, sp);
   RigidBodyStepper stepper(
       *body,
       [&](double, const BodyState& s) {
@@ -222,12 +237,19 @@ double springError(double g, int steps) {
 }
 }  // namespace
 
-TEST(DartBody, SpringConvergesAtThirdOrder) {
+TEST_P(BodyDynamicsContract, SpringConvergesAtThirdOrder) {
   for (double g : {0.0, kG}) {
-    const double e1 = springError(g, 60), e2 = springError(g, 120), e3 = springError(g, 240);
+    const double e1 = springError(GetParam(), g, 60), e2 = springError(GetParam(), g, 120),
+                 e3 = springError(GetParam(), g, 240);
     // Third order: ratio → 8 when dt halves; ≥ 7 is the acceptance bound.
     EXPECT_GE(e1 / e2, 7.0) << "g = " << g;
     EXPECT_GE(e2 / e3, 7.0) << "g = " << g;
     EXPECT_LE(e1 / e2, 9.0) << "g = " << g;  // and not better than third order by accident
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, BodyDynamicsContract,
+                         ::testing::ValuesIn(slamsph::coupling::availableBodyBackends()),
+                         [](const ::testing::TestParamInfo<BodyBackend>& info) {
+                           return info.param == BodyBackend::Dart ? "Dart" : "NewtonEuler";
+                         });
