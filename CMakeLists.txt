@@ -25,6 +25,14 @@ if(SLAMSPH_WITH_DART)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unknown-pragmas)
+# CI builds with warnings as errors (.ci/run); a user's build does not stop on a new compiler's
+# new warning.
+option(SLAMSPH_WERROR "Treat compiler warnings as errors" OFF)
+if(SLAMSPH_WERROR)
+  add_compile_options(-Werror)
+endif()
+# compile_commands.json: what scripts/tidy reads.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # bodies: hull shapes and mass properties (pure geometry, no dynamics library).
 file(GLOB SLAMSPH_BODIES_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bodies/*.cpp)

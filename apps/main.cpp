@@ -112,6 +112,49 @@ void checkOptionsOf(const CommandLine& cl) {
   }
 }
 
+/// Takes option `a` (and its value, read through `value`) into `cl`; false when `a` is not an
+/// option (a positional argument).
+template <class Value>
+bool takeOption(CommandLine& cl, const std::string& a, Value&& value) {
+  if (a == "--help" || a == "-h")
+    cl.help = true;
+  else if (a == "--out")
+    cl.out_dir = value("--out");
+  else if (a == "--set")
+    cl.overrides.push_back(value("--set"));
+  else if (a.rfind("--set=", 0) == 0)
+    cl.overrides.push_back(a.substr(6));
+  else if (a == "--threads")
+    cl.threads = positiveInteger(a, value("--threads"));
+  else if (a == "--jobs")
+    cl.jobs = positiveInteger(a, value("--jobs"));
+  else if (a == "--overwrite")
+    cl.overwrite = true;
+  else if (a == "--dry-run")
+    cl.dry_run = true;
+  else if (a == "--resume")
+    cl.resume_dir = value("--resume");
+  else if (a == "--quiet" || a == "-q")
+    cl.quiet = true;
+  else if (!a.empty() && a[0] == '-')
+    throw UsageError("unknown option '" + a + "'");
+  else
+    return false;
+  return true;
+}
+
+/// --resume DIR: the case is DIR/case.toml, and nothing may change it.
+void resolveResume(CommandLine& cl) {
+  if (cl.resume_dir.empty()) return;
+  if (cl.command != "run") throw UsageError("--resume belongs to 'run'");
+  if (!cl.case_path.empty() || !cl.overrides.empty() || !cl.out_dir.empty() || cl.overwrite) {
+    throw UsageError(
+        "--resume DIR takes the case from DIR/case.toml: no CASE.toml, --set, --out or "
+        "--overwrite");
+  }
+  cl.case_path = (std::filesystem::path(cl.resume_dir) / "case.toml").string();
+}
+
 CommandLine parse(int argc, char** argv) {
   CommandLine cl;
   cl.command = argv[1];
@@ -121,43 +164,12 @@ CommandLine parse(int argc, char** argv) {
       if (k + 1 >= argc) throw UsageError(std::string(name) + " needs a value");
       return argv[++k];
     };
-    if (a == "--help" || a == "-h")
-      cl.help = true;
-    else if (a == "--out")
-      cl.out_dir = value("--out");
-    else if (a == "--set")
-      cl.overrides.push_back(value("--set"));
-    else if (a.rfind("--set=", 0) == 0)
-      cl.overrides.push_back(a.substr(6));
-    else if (a == "--threads")
-      cl.threads = positiveInteger(a, value("--threads"));
-    else if (a == "--jobs")
-      cl.jobs = positiveInteger(a, value("--jobs"));
-    else if (a == "--overwrite")
-      cl.overwrite = true;
-    else if (a == "--dry-run")
-      cl.dry_run = true;
-    else if (a == "--resume")
-      cl.resume_dir = value("--resume");
-    else if (a == "--quiet" || a == "-q")
-      cl.quiet = true;
-    else if (!a.empty() && a[0] == '-')
-      throw UsageError("unknown option '" + a + "'");
-    else if (cl.case_path.empty())
-      cl.case_path = a;
-    else
-      throw UsageError("unexpected argument '" + a + "'");
+    if (takeOption(cl, a, value)) continue;
+    if (!cl.case_path.empty()) throw UsageError("unexpected argument '" + a + "'");
+    cl.case_path = a;
   }
   checkOptionsOf(cl);
-  if (!cl.resume_dir.empty()) {
-    if (cl.command != "run") throw UsageError("--resume belongs to 'run'");
-    if (!cl.case_path.empty() || !cl.overrides.empty() || !cl.out_dir.empty() || cl.overwrite) {
-      throw UsageError(
-          "--resume DIR takes the case from DIR/case.toml: no CASE.toml, --set, --out or "
-          "--overwrite");
-    }
-    cl.case_path = (std::filesystem::path(cl.resume_dir) / "case.toml").string();
-  }
+  resolveResume(cl);
   if (!cl.help && cl.case_path.empty()) {
     throw UsageError(cl.command +
                      (cl.command == "study" ? " needs a study file" : " needs a case file"));

@@ -42,6 +42,10 @@ std::vector<BodyBackend> availableBodyBackends() {
 #endif
 }
 
+BodyBackend defaultBodyBackend() {
+  return availableBodyBackends().front();
+}
+
 std::unique_ptr<BodyDynamics> makeBodyDynamics(BodyBackend backend, const RigidBodySpec& spec) {
   switch (backend) {
     case BodyBackend::Dart:

@@ -51,6 +51,8 @@ enum class BodyBackend {
 /// The backends this build has (DART is optional: without it only NewtonEuler), in the order
 /// Dart, NewtonEuler.
 std::vector<BodyBackend> availableBodyBackends();
+/// The backend a body gets when its case does not name one: DART where the build has it.
+BodyBackend defaultBodyBackend();
 
 /// A body hosted by `backend`. Throws std::invalid_argument for an invalid spec and
 /// std::runtime_error for a backend this build does not have.

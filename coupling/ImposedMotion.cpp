@@ -96,20 +96,45 @@ ImposedMotion ImposedMotion::fromSamples(std::vector<ImposedSample> samples) {
   return ImposedMotion(std::move(samples));
 }
 
+namespace {
+/// Fails unless a velocity CSV row (or its header, `what`) has 2 to 4 fields.
+template <class Fail>
+void checkFieldCount(std::size_t n, const char* what, Fail&& fail) {
+  if (n >= 2 && n <= 4) return;
+  fail(std::string(what) + " " + std::to_string(n) +
+       " fields; expected 2 (t_s, v_ms), 3 (t_s, vx_ms, vy_ms) or 4 (t_s, vx_ms, vy_ms, "
+       "omega_rads)");
+}
+
+/// The numbers of one data row, each finite; fails naming the column (and its header name).
+template <class Fail>
+std::vector<double> rowValues(const std::vector<std::string_view>& fields,
+                              const std::vector<std::string>& column_names, Fail&& fail) {
+  std::vector<double> values(fields.size());
+  for (std::size_t c = 0; c < fields.size(); ++c) {
+    std::string column = "column " + std::to_string(c + 1);
+    if (c < column_names.size()) column += " (" + column_names[c] + ")";
+    if (!parseNumber(fields[c], values[c]))
+      fail(column + ": '" + std::string(fields[c]) + "' is not a number");
+    if (!std::isfinite(values[c]))
+      fail(column + ": '" + std::string(fields[c]) + "' is not finite");
+  }
+  return values;
+}
+}  // namespace
+
 ImposedMotion ImposedMotion::fromCsv(const std::filesystem::path& path,
                                      const VelocityCsvOptions& options) {
   const std::string name = path.string();
   std::ifstream in(path);
   if (!in) throw std::runtime_error(name + ": cannot open the velocity file");
 
-  const auto fail = [&](int line, const std::string& what) {
-    throw std::runtime_error(name + ":" + std::to_string(line) + ": " + what);
+  int line_no = 0, previous_line = 0;
+  const auto fail = [&](const std::string& what) {
+    throw std::runtime_error(name + ":" + std::to_string(line_no) + ": " + what);
   };
-
   std::vector<std::string> column_names;  // from the header, if any
   std::size_t n_fields = 0;               // field count of every row, once known
-  bool first_line = true;
-  int line_no = 0, previous_line = 0;
   std::vector<ImposedSample> samples;
   std::string raw;
   while (std::getline(in, raw)) {
@@ -118,47 +143,26 @@ ImposedMotion ImposedMotion::fromCsv(const std::filesystem::path& path,
     if (line.empty() || line.front() == '#') continue;
     const std::vector<std::string_view> fields = splitFields(line);
     double probe = 0.0;
-    if (first_line && !parseNumber(fields.front(), probe)) {  // header line
-      first_line = false;
-      for (std::string_view f : fields)
-        column_names.emplace_back(f);
+    const bool first = n_fields == 0;
+    if (first && !parseNumber(fields.front(), probe)) {  // header line
+      column_names.assign(fields.begin(), fields.end());
       n_fields = fields.size();
-      if (n_fields < 2 || n_fields > 4) {
-        fail(line_no, "header has " + std::to_string(n_fields) +
-                          " fields; expected 2 (t_s, v_ms), 3 (t_s, vx_ms, vy_ms) or 4 "
-                          "(t_s, vx_ms, vy_ms, omega_rads)");
-      }
+      checkFieldCount(n_fields, "header has", fail);
       continue;
     }
-    first_line = false;
-    if (n_fields == 0) {
+    if (first) {
       n_fields = fields.size();
-      if (n_fields < 2 || n_fields > 4) {
-        fail(line_no, "found " + std::to_string(n_fields) +
-                          " fields; expected 2 (t_s, v_ms), 3 (t_s, vx_ms, vy_ms) or 4 "
-                          "(t_s, vx_ms, vy_ms, omega_rads)");
-      }
+      checkFieldCount(n_fields, "found", fail);
     }
     if (fields.size() != n_fields) {
-      fail(line_no, "found " + std::to_string(fields.size()) + " fields, expected " +
-                        std::to_string(n_fields));
+      fail("found " + std::to_string(fields.size()) + " fields, expected " +
+           std::to_string(n_fields));
     }
-    std::vector<double> values(n_fields);
-    for (std::size_t c = 0; c < n_fields; ++c) {
-      const std::string column =
-          "column " + std::to_string(c + 1) +
-          (c < column_names.size() ? " (" + column_names[c] + ")" : std::string());
-      if (!parseNumber(fields[c], values[c])) {
-        fail(line_no, column + ": '" + std::string(fields[c]) + "' is not a number");
-      }
-      if (!std::isfinite(values[c])) {
-        fail(line_no, column + ": '" + std::string(fields[c]) + "' is not finite");
-      }
-    }
+    const std::vector<double> values = rowValues(fields, column_names, fail);
     if (!samples.empty() && !(values[0] > samples.back().t)) {
-      fail(line_no, "time " + std::string(fields[0]) + " is not greater than the time " +
-                        std::to_string(samples.back().t) + " of line " +
-                        std::to_string(previous_line) + " (times must increase strictly)");
+      fail("time " + std::string(fields[0]) + " is not greater than the time " +
+           std::to_string(samples.back().t) + " of line " + std::to_string(previous_line) +
+           " (times must increase strictly)");
     }
     samples.push_back({values[0], velocityOfRow(values, options)});
     previous_line = line_no;

@@ -10,6 +10,7 @@ set(test_checkpoint_resume_links slamsph_io)
 set(test_cli_errors_links "")
 set(test_determinism_links slamsph_io)
 set(test_hydrostatic_tank_links slamsph_fluid)
+set(test_hull_output_links "")
 set(test_study_links slamsph_io)
 set(test_submerged_body_links slamsph_run)
 set(test_thread_wait_policy_links slamsph_run)
@@ -88,3 +89,15 @@ set_tests_properties(validation_report PROPERTIES LABELS unit TIMEOUT 300)
 # check) against the similarity law, a finite difference and the RK4 drop model.
 add_test(NAME wagner_tools COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/test_wagner.py)
 set_tests_properties(wagner_tools PROPERTIES LABELS unit TIMEOUT 120)
+
+# The sources are clang-formatted, and clang-tidy finds nothing in the library sources
+# (.clang-tidy); both need the packaged clang tools (scripts/install-deps).
+add_test(NAME format_check COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format)
+set_tests_properties(format_check PROPERTIES LABELS unit TIMEOUT 120)
+find_program(SLAMSPH_RUN_CLANG_TIDY run-clang-tidy-14)
+if(SLAMSPH_RUN_CLANG_TIDY)
+  add_test(NAME clang_tidy COMMAND ${CMAKE_SOURCE_DIR}/scripts/tidy ${CMAKE_BINARY_DIR})
+  set_tests_properties(clang_tidy PROPERTIES LABELS unit TIMEOUT 1200 ENVIRONMENT "TIDY_JOBS=2")
+else()
+  message(WARNING "run-clang-tidy-14 not found: the clang_tidy test is left out (scripts/install-deps)")
+endif()

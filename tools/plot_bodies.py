@@ -51,7 +51,8 @@ from run_outputs import (  # noqa: E402
     EXIT_USAGE, FACE_TOL_M, GEOM_TOL_M, REFERENCE_DIR, SIMILARITY_CSV, SIMILARITY_WEDGES_CSV,
     ZHAO_FORCE_CSV,
     ZHAO_MASS_KG_PER_M, ZHAO_SECTION_M, ZHAO_VELOCITY_CSV, BodyTrack, InputError, body_config,
-    body_series, contact_time, hull_vertices, read_case, read_table, smooth, still_water_level)
+    body_index, body_series, contact_time, hull_geometry, read_case, read_table, smooth,
+    still_water_level)
 
 
 def error_stats(t, f, t_ref, f_ref, window):
@@ -363,7 +364,7 @@ def build_context(args):
     case = read_case(out_dir)
     body = body_config(case, args.body)
     series = body_series(out_dir, body["name"])
-    track = BodyTrack(body, series)
+    track = BodyTrack(body, series, hull_geometry(out_dir, body_index(case, body)))
     swl = still_water_level(case)
     t0, how = contact_time(series["t"], track.lowest_y(), swl)
     if args.t0 is not None:
@@ -383,7 +384,7 @@ def build_context(args):
     measured = None
     if args.reference == "zhao":
         measured = wagner.read_two_columns(REFERENCE_DIR / ZHAO_VELOCITY_CSV)
-    vertices = hull_vertices(body)
+    vertices = track.vertices_
     area = 0.5 * abs(np.dot(vertices[:, 0], np.roll(vertices[:, 1], 1)) -
                      np.dot(vertices[:, 1], np.roll(vertices[:, 0], 1)))
     mass = args.mass or body.get("mass_kg_per_m", 0.0) or body.get("density_kgm3", 0.0) * area

@@ -91,8 +91,30 @@ def body_series(out_dir, name):
     return out
 
 
+def body_index(case, body):
+    """Position of the [[body]] table `body` in case.toml (its row index in hull.csv)."""
+    return next(i for i, b in enumerate(case.get("body", [])) if b.get("name") == body.get("name"))
+
+
+def hull_geometry(out_dir, index):
+    """(vertices (n, 2), G (2,)) of body `index` in its hull frame, as the solver built them
+    (OUT_DIR/hull.csv), or None for a run folder written before the solver wrote hull.csv."""
+    path = Path(out_dir) / "hull.csv"
+    if not path.is_file():
+        return None
+    header, rows = read_table(path)
+    col = {name: rows[:, k] for k, name in enumerate(header)}
+    mine = col["body"] == index
+    if not mine.any():
+        raise InputError(f"{path}: no rows of body {index}")
+    point = col["point"][mine]
+    xy = np.column_stack((col["x_m"][mine], col["y_m"][mine]))
+    return xy[point >= 0], xy[point == -1][0]
+
+
 def hull_vertices(body):
-    """Hull vertices (n, 2) in the hull frame of case.toml's body (bodies/HullShapes.cpp)."""
+    """Hull vertices (n, 2) in the hull frame of case.toml's body, re-derived from its keys as
+    bodies/HullShapes.cpp builds them: only for run folders without hull.csv (hull_geometry)."""
     hull = body.get("hull", {})
     shape = hull.get("shape", "wedge")
     if shape == "wedge":
@@ -130,9 +152,12 @@ def still_water_level(case):
 class BodyTrack:
     """Pose history of one body and its hull, for hull-frame coordinates and the keel height."""
 
-    def __init__(self, body, series):
-        """body: case.toml [[body]] table; series: body_series()."""
+    def __init__(self, body, series, geometry=None):
+        """body: case.toml [[body]] table; series: body_series(); geometry: hull_geometry()."""
         self.series_ = series
+        if geometry is not None:
+            self.vertices_, self.g_ = geometry
+            return
         self.vertices_ = hull_vertices(body)
         # G in the hull frame: cog_m when given, else the section centroid (as the solver does;
         # the first bodies.csv row may come after a ballistic start, so it is not used)

@@ -177,8 +177,9 @@ struct BodyConfig {
   double density_kgm3 = 0.0;        ///< uniform section density, when mass or inertia is not given
   BodyMode mode = BodyMode::Fixed;  ///< fixed, imposed or free
   std::vector<std::string> dofs{"y"};  ///< free degrees of freedom: "x", "y", "theta"
-  /// Library that hosts a free body (`backend = "dart" | "newton_euler"`).
-  coupling::BodyBackend backend = coupling::BodyBackend::Dart;
+  /// Library that hosts a free body (`backend = "dart" | "newton_euler"`; default: DART where
+  /// the build has it).
+  coupling::BodyBackend backend = coupling::defaultBodyBackend();
   double vx_ms = 0.0;        ///< initial (free) or constant (imposed) velocity of G [m/s]
   double vy_ms = 0.0;        ///< initial (free) or constant (imposed) velocity of G [m/s]
   double omega_degs = 0.0;   ///< initial (free) or constant (imposed) angular velocity [deg/s]

@@ -90,6 +90,7 @@ std::optional<Enum> valueOf(const Table& table, std::string_view name) {
 template <class Table>
 std::vector<std::string> namesOf(const Table& table) {
   std::vector<std::string> names;
+  names.reserve(table.size());
   for (const auto& entry : table)
     names.emplace_back(entry.second);
   return names;

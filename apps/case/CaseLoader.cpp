@@ -69,7 +69,7 @@ FluidBlockConfig readBlock(TableReader reader) {
 FluidConfig readFluid(TableReader reader) {
   FluidConfig fluid;
   readKeys(reader, fluidKeys(), fluid);
-  for (TableReader block : reader.tableArray("block"))
+  for (const TableReader& block : reader.tableArray("block"))
     fluid.blocks.push_back(readBlock(block));
   reader.finish();
   return fluid;

@@ -168,6 +168,7 @@ std::string applyOverride(toml::table& root, const std::string& text) {
 std::vector<std::string> applyOverrides(toml::table& root,
                                         const std::vector<std::string>& overrides) {
   std::vector<std::string> keys;
+  keys.reserve(overrides.size());
   for (const auto& text : overrides)
     keys.push_back(applyOverride(root, text));
   return keys;

@@ -34,7 +34,7 @@ bool Range::holds(double v) const {
 }
 
 std::string Range::expectation(bool integer) const {
-  const std::string what = integer ? "an integer" : "a number";
+  std::string what = integer ? "an integer" : "a number";
   switch (kind) {
     case Kind::Any:
       return what;

@@ -224,7 +224,11 @@ std::vector<std::string> FieldWriter::readCompleteEntries() {
     const std::string defect = snapshotDefect(file.get(), h5_path_, name);
     if (!defect.empty()) {
       broken.push_back(name);
-      defects += (defects.empty() ? "" : ", ") + name + " (" + defect + ")";
+      if (!defects.empty()) defects += ", ";
+      defects += name;
+      defects += " (";
+      defects += defect;
+      defects += ")";
       continue;
     }
     Entry entry;

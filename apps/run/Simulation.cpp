@@ -19,6 +19,7 @@
 #include "apps/run/CheckpointOutput.hpp"
 #include "apps/run/EnergyOutput.hpp"
 #include "apps/run/FieldsOutput.hpp"
+#include "apps/run/HullOutput.hpp"
 #include "apps/run/ProfilesOutput.hpp"
 #include "apps/run/ProgressOutput.hpp"
 #include "apps/run/ReportOutput.hpp"
@@ -262,6 +263,7 @@ void Simulation::makeOutputs(const RunOptions& opt, Session& s) {
     s.outputs.push_back(std::move(output));
     return raw;
   };
+  if (!cfg_.bodies.empty()) add(std::make_unique<HullOutput>(cfg_, opt.out_dir));
   if (!system_->bodies().empty())
     add(std::make_unique<BodiesOutput>(opt.out_dir, opt.resume, o.bodies_every_s,
                                        system_->bodies()));

@@ -22,6 +22,7 @@ namespace slamsph::app {
 pid_t spawnChild(const std::string& program, const std::vector<std::string>& args,
                  const std::string& log, bool append, int lock_fd) {
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const std::string& arg : args)
     argv.push_back(const_cast<char*>(arg.c_str()));
   argv.push_back(nullptr);

@@ -393,6 +393,20 @@ int Study::run() {
   return failed_ > 0 ? 3 : 0;
 }
 
+bool Study::reapEnded(std::vector<Job>& active, bool stopping) {
+  bool any_ended = false;
+  for (auto job = active.begin(); job != active.end();) {
+    int exit_code = 0;
+    if (!reaped(job->pid, exit_code)) {
+      ++job;
+      continue;
+    }
+    any_ended = true;
+    job = advance(*job, exit_code, stopping) ? job + 1 : active.erase(job);
+  }
+  return any_ended;
+}
+
 int Study::runQueue(std::vector<Job>& queue) {
   const SignalGuard guard;
   std::vector<Job> active;
@@ -406,16 +420,7 @@ int Study::runQueue(std::vector<Job>& queue) {
     if (stop_signal == 0 && !waiting.empty()) pollWaiting(waiting, queue);
     const bool more = stop_signal == 0 && (next < queue.size() || !waiting.empty());
     if (active.empty() && !more) break;
-    bool any_ended = false;
-    for (auto job = active.begin(); job != active.end();) {
-      int exit_code = 0;
-      if (!reaped(job->pid, exit_code)) {
-        ++job;
-        continue;
-      }
-      any_ended = true;
-      job = advance(*job, exit_code, stop_signal != 0) ? job + 1 : active.erase(job);
-    }
+    const bool any_ended = reapEnded(active, stop_signal != 0);
     if (stop_signal == 0 && guard.pending() != 0) {
       stop_signal = guard.pending();
       std::fprintf(stderr,

@@ -90,6 +90,8 @@ class Study {
   void pollWaiting(std::vector<std::size_t>& waiting, std::vector<Job>& queue);
   /// The loop over `queue`; returns the signal that stopped it (0: none).
   int runQueue(std::vector<Job>& queue);
+  /// Collects the jobs that ended (advancing or removing each); true when one did.
+  bool reapEnded(std::vector<Job>& active, bool stopping);
   void progress(const std::string& line) const;
   std::string label(std::size_t variant) const;
 
