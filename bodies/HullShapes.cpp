@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "bodies/CsvText.hpp"
 #include "bodies/MassProperties.hpp"
 
 namespace slamsph::bodies {
@@ -32,23 +33,6 @@ void requireDeadrise(double beta_rad, const char* what) {
     throw std::invalid_argument(std::string("wedge: ") + what + " must be in [0, pi/2), got " +
                                 std::to_string(beta_rad));
   }
-}
-
-/// s with leading and trailing blanks (spaces, tabs, CR) removed.
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
-
-/// Parses the whole of field (after trimming) as a double; false if it is not a number.
-bool parseNumber(std::string_view field, double& value) {
-  field = trim(field);
-  if (!field.empty() && field.front() == '+') field.remove_prefix(1);
-  if (field.empty()) return false;
-  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
-  return ec == std::errc() && end == field.data() + field.size();
 }
 
 /// "PATH:LINE: WHAT (lines L1 and L2)" for the vertices at fault of `error` (read from the lines

@@ -3,6 +3,8 @@
 
 #include "coupling/ImposedMotion.hpp"
 
+#include "bodies/CsvText.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -16,34 +18,9 @@
 namespace slamsph::coupling {
 namespace {
 
-/// `text` without leading and trailing blanks (spaces, tabs, CR).
-std::string_view trim(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = text.find_last_not_of(" \t\r");
-  return text.substr(first, last - first + 1);
-}
-
-/// The comma-separated fields of a line, trimmed.
-std::vector<std::string_view> splitFields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
-
-/// Parses the whole of `text` as a double (a leading '+' allowed); false if it is not one.
-bool parseNumber(std::string_view text, double& value) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty()) return false;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  return result.ec == std::errc() && result.ptr == text.data() + text.size();
-}
+using bodies::parseNumber;
+using bodies::splitFields;
+using bodies::trim;
 
 /// Velocity of one data row of `n` fields (t first): 2 → vertical, 3 → (vx, vy), 4 → + ω.
 ImposedVelocity velocityOfRow(const std::vector<double>& v, const VelocityCsvOptions& options) {

@@ -60,9 +60,14 @@ void NeighbourList::build(const ParticleSet& ps, std::vector<double> skins) {
   for (const double s : s_built_)
     skin_ = std::max(skin_, s);
   ++builds_;
-  const std::size_t n_rows = ps.size();
-  const std::size_t n_fluid = ps.fluidCount();
+  buildLevels(ps);
+  fillRows(ps);
+  x_built_ = ps.x;
+  y_built_ = ps.y;
+}
 
+void NeighbourList::buildLevels(const ParticleSet& ps) {
+  const std::size_t n_rows = ps.size();
   // Levels of smoothing length, a factor 2 apart.
   double h_min = std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(static) reduction(min : h_min)
@@ -91,7 +96,10 @@ void NeighbourList::build(const ParticleSet& ps, std::vector<double> skins) {
     lv.grid.build(ps.x, ps.y, ps.h, lv.members, kCellOverReach * (2.0 * lv.h_max + lv.s_max),
                   &s_built_);
   }
+}
 
+void NeighbourList::fillRows(const ParticleSet& ps) {
+  const std::size_t n_fluid = ps.fluidCount();
   // One pass: each thread fills the rows of its static block into its own buffer; the blocks
   // are then concatenated in row order, so the list is the same whatever the thread count.
   offsets_.assign(n_fluid + 1, 0);
@@ -123,8 +131,6 @@ void NeighbourList::build(const ParticleSet& ps, std::vector<double> skins) {
     std::copy_n(parts_[t].begin(), parts_used_[t], nbr_.begin() + static_cast<std::ptrdiff_t>(at));
     at += parts_used_[t];
   }
-  x_built_ = ps.x;
-  y_built_ = ps.y;
 }
 
 bool NeighbourList::needsRebuild(const ParticleSet& ps, double dt_ahead) const {

@@ -52,6 +52,10 @@ class NeighbourList {
   const std::vector<double>& builtY() const { return y_built_; }
 
  private:
+  /// Sorts the rows into levels of h (a factor 2 apart) and builds each level's cell grid.
+  void buildLevels(const ParticleSet& ps);
+  /// Fills the list row by row from the level grids (one static block per thread).
+  void fillRows(const ParticleSet& ps);
   struct Level {
     double h_max = 0.0;
     double s_max = 0.0;

@@ -271,29 +271,31 @@ bool WallSet::pushOutOfHull(int k, double& x, double& y, double& vx, double& vy)
   return true;
 }
 
+bool WallSet::behindFixedWall(const Wall& w, double x, double y) {
+  if (w.op.kind == MirrorOp::Kind::Circle) {
+    const double rx = x - w.op.px, ry = y - w.op.py;  // inside the circle: in front of it
+    if (rx * rx + ry * ry <= w.op.radius * w.op.radius) return false;
+  } else if (w.op.signedDistance(x, y) >= 0.0) {
+    return false;
+  }
+  // Behind the wall's line or circle: only within the segment's span or the arc's angles.
+  if (w.op.kind == MirrorOp::Kind::Line) {
+    const double dx = w.bx - w.ax, dy = w.by - w.ay;
+    const double t = ((x - w.ax) * dx + (y - w.ay) * dy) / (dx * dx + dy * dy);
+    return t >= 0.0 && t <= 1.0;
+  }
+  double theta = std::atan2(y - w.op.py, x - w.op.px);
+  while (theta < w.theta0)
+    theta += 2.0 * std::numbers::pi;
+  while (theta >= w.theta0 + 2.0 * std::numbers::pi)
+    theta -= 2.0 * std::numbers::pi;
+  return theta <= w.theta1;
+}
+
 bool WallSet::pushOutOfFixedWalls(double& x, double& y, double& vx, double& vy) const {
   bool moved = false;
   for (const Wall& w : walls_) {
-    if (w.hull >= 0) continue;
-    if (w.op.kind == MirrorOp::Kind::Circle) {
-      const double rx = x - w.op.px, ry = y - w.op.py;  // inside the circle: in front of it
-      if (rx * rx + ry * ry <= w.op.radius * w.op.radius) continue;
-    } else if (w.op.signedDistance(x, y) >= 0.0) {
-      continue;
-    }
-    // Behind the wall's line or circle: only within the segment's span or the arc's angles.
-    if (w.op.kind == MirrorOp::Kind::Line) {
-      const double dx = w.bx - w.ax, dy = w.by - w.ay;
-      const double t = ((x - w.ax) * dx + (y - w.ay) * dy) / (dx * dx + dy * dy);
-      if (t < 0.0 || t > 1.0) continue;
-    } else {
-      double theta = std::atan2(y - w.op.py, x - w.op.px);
-      while (theta < w.theta0)
-        theta += 2.0 * std::numbers::pi;
-      while (theta >= w.theta0 + 2.0 * std::numbers::pi)
-        theta -= 2.0 * std::numbers::pi;
-      if (theta > w.theta1) continue;
-    }
+    if (w.hull >= 0 || !behindFixedWall(w, x, y)) continue;
     double gx = x, gy = y, gvx = vx, gvy = vy;
     w.op.apply(gx, gy, gvx, gvy);  // the image: back on the fluid side, normal velocity reflected
     // Outward normal velocity (relative to the wall) is reflected; inward is kept.

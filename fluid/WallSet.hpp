@@ -112,6 +112,8 @@ class WallSet {
     bodies::HullPolygon polygon;  // body frame, counter-clockwise
   };
   void placeHullPrimitive(Wall& w, const HullMotion& m) const;
+  /// True when (x, y) is behind fixed wall w, within its segment's span or its arc's angles.
+  static bool behindFixedWall(const Wall& w, double x, double y);
 
   std::vector<Wall> walls_;
   std::vector<Hull> hulls_;

@@ -1,6 +1,8 @@
 /// @file CaseOverrides.cpp
 #include "apps/case/CaseOverrides.hpp"
 
+#include "bodies/CsvText.hpp"
+
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -12,13 +14,7 @@
 namespace slamsph::app {
 namespace {
 
-/// `text` without leading and trailing blanks.
-std::string_view trimmed(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  const auto last = text.find_last_not_of(" \t");
-  return text.substr(first, last - first + 1);
-}
+using bodies::trim;
 
 [[noreturn]] void failOverride(const std::string& key, const std::string& message) {
   throw CaseError({"--set", 0, key, message});
@@ -30,7 +26,7 @@ std::vector<std::string> splitKey(const std::string& key, const std::string& ove
   std::size_t begin = 0;
   while (true) {
     const std::size_t end = key.find('.', begin);
-    const std::string part(trimmed(std::string_view(key).substr(begin, end - begin)));
+    const std::string part(trim(std::string_view(key).substr(begin, end - begin)));
     if (part.empty()) failOverride(key, "malformed key in '" + override_text + "'");
     parts.push_back(part);
     if (end == std::string::npos) return parts;
@@ -154,9 +150,9 @@ Place parentTable(toml::table& root, const std::vector<std::string>& parts,
 std::string applyOverride(toml::table& root, const std::string& text) {
   const auto equals = text.find('=');
   if (equals == std::string::npos) failOverride(text, "expected KEY=VALUE, got '" + text + "'");
-  const std::string key(trimmed(std::string_view(text).substr(0, equals)));
+  const std::string key(trim(std::string_view(text).substr(0, equals)));
   const std::vector<std::string> parts = splitKey(key, text);
-  toml::table value = parseValue(trimmed(std::string_view(text).substr(equals + 1)));
+  toml::table value = parseValue(trim(std::string_view(text).substr(equals + 1)));
   const Place parent = parentTable(root, parts, key);
   value.get("v")->visit(
       [&](auto& node) { parent.table->insert_or_assign(parts.back(), std::move(node)); });

@@ -17,8 +17,7 @@ EnergyOutput::EnergyOutput(const std::string& out_dir, bool resume, double every
     : csv_((std::filesystem::path(out_dir) / "energy.csv").string(),
            {"t", "kinetic_J", "potential_J", "compressive_J", "total_J", "mass_kg"},
            resume ? CsvWriter::Mode::Append : CsvWriter::Mode::Truncate),
-      every_s_(every_s),
-      end_s_(end_s),
+      cadence_{every_s, end_s},
       gravity_(gravity_ms2) {}
 
 void EnergyOutput::write(RunContext& c) {
@@ -29,8 +28,7 @@ void EnergyOutput::write(RunContext& c) {
 }
 
 void EnergyOutput::start(RunContext& c) {
-  c.clk.schedule[kNext] =
-      every_s_ > 0.0 ? (std::floor(c.clk.t / every_s_) + 1.0) * every_s_ : end_s_;
+  c.clk.schedule[kNext] = cadence_.first(c.clk.t);
   write(c);
 }
 
@@ -43,9 +41,9 @@ void EnergyOutput::resume(RunContext& c) {
 
 void EnergyOutput::afterStep(RunContext& c) {
   double& next = c.clk.schedule[kNext];
-  if (c.clk.t < next && c.clk.t < end_s_) return;
+  if (!cadence_.due(c.clk.t, next)) return;
   write(c);
-  next = every_s_ > 0.0 ? next + every_s_ : end_s_;
+  next = cadence_.after(next);
 }
 
 void EnergyOutput::finish(RunContext& c) {

@@ -25,7 +25,8 @@ class EnergyOutput : public RunOutput {
  private:
   void write(RunContext& c);
   CsvWriter csv_;
-  double every_s_, end_s_, gravity_;
+  Cadence cadence_;
+  double gravity_;
 };
 
 }  // namespace slamsph::app

@@ -13,8 +13,7 @@ constexpr const char* kLast = "last_written_s";
 
 FieldsOutput::FieldsOutput(const std::string& out_dir, bool resume, double every_s, double end_s)
     : fields_(out_dir, resume ? FieldWriter::Mode::Append : FieldWriter::Mode::Truncate),
-      every_s_(every_s),
-      end_s_(end_s) {
+      cadence_{every_s, end_s} {
   if (!fields_.recoveryNote().empty())
     std::fprintf(stderr, "note: %s\n", fields_.recoveryNote().c_str());
 }
@@ -27,8 +26,7 @@ void FieldsOutput::write(RunContext& c) {
 }
 
 void FieldsOutput::start(RunContext& c) {
-  c.clk.schedule[kNext] =
-      every_s_ > 0.0 ? (std::floor(c.clk.t / every_s_) + 1.0) * every_s_ : end_s_;
+  c.clk.schedule[kNext] = cadence_.first(c.clk.t);
   write(c);
 }
 
@@ -42,9 +40,9 @@ double FieldsOutput::nextStop(const RunClock& clk) const {
 
 void FieldsOutput::afterStep(RunContext& c) {
   double& next = c.clk.schedule[kNext];
-  if (c.clk.t < next && c.clk.t < end_s_) return;
+  if (!cadence_.due(c.clk.t, next)) return;
   write(c);
-  next = every_s_ > 0.0 ? next + every_s_ : end_s_;
+  next = cadence_.after(next);
 }
 
 void FieldsOutput::finish(RunContext& c) {

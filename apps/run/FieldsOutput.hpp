@@ -30,7 +30,7 @@ class FieldsOutput : public RunOutput {
  private:
   void write(RunContext& c);
   FieldWriter fields_;
-  double every_s_, end_s_;
+  Cadence cadence_;
 };
 
 }  // namespace slamsph::app

@@ -9,11 +9,10 @@ constexpr const char* kNext = "next_report_s";
 }
 
 ReportOutput::ReportOutput(RunReport& report, double every_s, double end_s, double wall_before_s)
-    : report_(report), every_s_(every_s), end_s_(end_s), wall_before_s_(wall_before_s) {}
+    : report_(report), cadence_{every_s, end_s}, wall_before_s_(wall_before_s) {}
 
 void ReportOutput::start(RunContext& c) {
-  c.clk.schedule[kNext] =
-      every_s_ > 0.0 ? (std::floor(c.clk.t / every_s_) + 1.0) * every_s_ : end_s_;
+  c.clk.schedule[kNext] = cadence_.first(c.clk.t);
 }
 
 void ReportOutput::resume(RunContext& c) {
@@ -22,15 +21,15 @@ void ReportOutput::resume(RunContext& c) {
 
 void ReportOutput::afterStep(RunContext& c) {
   double& next = c.clk.schedule[kNext];
-  if (c.clk.t < next && c.clk.t < end_s_) return;
-  next = every_s_ > 0.0 ? next + every_s_ : end_s_;
+  if (!cadence_.due(c.clk.t, next)) return;
+  next = cadence_.after(next);
   fill(c, c.wall_s);
   report_.write();
 }
 
 void ReportOutput::finish(RunContext& c) {
   close(c, RunStatus::Completed,
-        c.clk.t >= end_s_ ? "reached the end time" : "reached time.max_steps");
+        c.clk.t >= cadence_.end_s ? "reached the end time" : "reached time.max_steps");
 }
 
 void ReportOutput::close(RunContext& c, RunStatus status, const std::string& message) {

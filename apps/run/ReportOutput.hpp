@@ -28,7 +28,8 @@ class ReportOutput : public RunOutput {
  private:
   void fill(RunContext& c, double wall);
   RunReport& report_;
-  double every_s_, end_s_, wall_before_s_;
+  Cadence cadence_;
+  double wall_before_s_;
 };
 
 }  // namespace slamsph::app

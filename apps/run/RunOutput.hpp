@@ -2,6 +2,7 @@
 /// @file RunOutput.hpp
 /// One output of a run (a file written on a schedule) as an object with its own trigger.
 
+#include <cmath>
 #include <functional>
 #include <limits>
 
@@ -16,6 +17,22 @@ struct RunContext {
   coupling::CoupledSystem& system;  ///< fluid and bodies
   double wall_s = 0.0;              ///< wall time of the run so far, when the step ended [s]
   std::function<double()> now;      ///< wall time of the run so far, read afresh [s]
+};
+
+/// The cadence of fields.h5, energy.csv and run.json: due at the multiples of every_s after the
+/// start, and at the end time (every_s = 0: at the end only).
+struct Cadence {
+  double every_s = 0.0;  ///< interval [s]
+  double end_s = 0.0;    ///< end time [s]
+
+  /// The first time due after a start at t0.
+  double first(double t0) const {
+    return every_s > 0.0 ? (std::floor(t0 / every_s) + 1.0) * every_s : end_s;
+  }
+  /// True at or past `next`, and at the end.
+  bool due(double t, double next) const { return t >= next || t >= end_s; }
+  /// The time due after `next`.
+  double after(double next) const { return every_s > 0.0 ? next + every_s : end_s; }
 };
 
 /// An output of the time loop: it decides from the clock when it is due and writes, and keeps
