@@ -1,5 +1,5 @@
 #pragma once
-/// @file RigidPose.hpp
+/// @file Pose2.hpp
 /// Planar rigid-body pose (position of G and heading) and the rigid point-velocity law.
 
 #include <cmath>

@@ -22,7 +22,7 @@ class BodyDynamics {
   /// `w` (world frame, moment about G) plus gravity: m·a_G = F + m·g, I_G·θ'' = M_G, the
   /// Newton-Euler equations of Oger et al. 2006 §5 per unit length. Constrained DOFs take
   /// the reactions. Not const: a backend may cache state internally.
-  virtual BodyAcceleration accelerations(const BodyState& s, const BodyWrench& w) = 0;
+  virtual BodyAcceleration accelerations(const BodyState& s, const bodies::Wrench2& w) = 0;
 };
 
 /// Mass properties, gravity and free DOFs of one rigid body, per unit length.

@@ -10,6 +10,10 @@
 #include <string_view>
 #include <vector>
 
+#include "bodies/Pose2.hpp"
+#include "bodies/Twist2.hpp"
+#include "bodies/Wrench2.hpp"
+
 namespace slamsph::coupling {
 
 /// Kinematic state of a planar rigid body: position of G and heading, and their rates, in the
@@ -21,15 +25,11 @@ struct BodyState {
   double vx = 0.0;     ///< velocity of G along x [m/s]
   double vy = 0.0;     ///< velocity of G along y [m/s]
   double omega = 0.0;  ///< angular velocity about ẑ [rad/s]
-};
 
-/// Applied loads on the body per unit length, world frame: the force F and the moment M_G about
-/// G of Oger et al. 2006 §5 (pressure integrated over the wetted hull), plus any other load.
-/// Gravity is not part of it: the body dynamics add it.
-struct BodyWrench {
-  double fx = 0.0;  ///< force along x per unit length [N/m]
-  double fy = 0.0;  ///< force along y per unit length [N/m]
-  double mz = 0.0;  ///< moment about G, axis ẑ, per unit length [N·m/m]
+  /// The position part.
+  bodies::Pose2 pose() const { return {x, y, theta}; }
+  /// The velocity part.
+  bodies::Twist2 twist() const { return {vx, vy, omega}; }
 };
 
 /// Accelerations of G and the angular acceleration; zero for a DOF that is not free.

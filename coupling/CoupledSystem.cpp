@@ -23,9 +23,7 @@ void CoupledSystem::pushMotion(double t) {
       b.state.vy = v.vy;
       b.state.omega = v.omega;
     }
-    fluid_.setHullMotion(
-        static_cast<int>(k),
-        {{b.state.x, b.state.y, b.state.theta}, b.state.vx, b.state.vy, b.state.omega});
+    fluid_.setHullMotion(static_cast<int>(k), {b.state.pose(), b.state.twist()});
   }
 }
 
@@ -38,7 +36,7 @@ double CoupledSystem::ballisticDuration(double surface_y, double clearance, doub
     if (b.state.omega != 0.0) return 0.0;
     any_free = true;
     double lowest = std::numeric_limits<double>::infinity();
-    const bodies::Pose2 pose{b.state.x, b.state.y, b.state.theta};
+    const bodies::Pose2 pose = b.state.pose();
     for (const bodies::Vec2& v : b.hull.vertices())
       lowest = std::min(lowest, pose.toWorld(v).y);
     const double gap = lowest - (surface_y + clearance);
@@ -81,15 +79,13 @@ void CoupledSystem::saveState() {
 
 std::vector<std::uint32_t> CoupledSystem::nearHull(std::size_t k, double distance) const {
   const CoupledBody& b = bodies_[k];
-  return fluid::nearHullCandidates(fluid_.particles(), b.hull,
-                                   {b.state.x, b.state.y, b.state.theta}, distance);
+  return fluid::nearHullCandidates(fluid_.particles(), b.hull, b.state.pose(), distance);
 }
 
 fluid::HullLoad CoupledSystem::pressureLoad(std::size_t k) const {
   const CoupledBody& b = bodies_[k];
   const auto rows = nearHull(k, prm_.force.sampling_distance_m);
-  return fluid::hullPressureForce(fluid_.particles(), b.hull, {b.state.x, b.state.y, b.state.theta},
-                                  prm_.force, rows);
+  return fluid::hullPressureForce(fluid_.particles(), b.hull, b.state.pose(), prm_.force, rows);
 }
 
 void CoupledSystem::evaluateRates(double t) {
@@ -101,7 +97,7 @@ void CoupledSystem::evaluateRates(double t) {
     const fluid::HullLoad load = pressureLoad(k);
     b.wrench = {load.fx, load.fy, load.mz};
     if (b.external) {
-      const BodyWrench e = b.external(t, b.state);
+      const bodies::Wrench2 e = b.external(t, b.state);
       b.wrench.fx += e.fx;
       b.wrench.fy += e.fy;
       b.wrench.mz += e.mz;

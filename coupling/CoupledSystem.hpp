@@ -42,9 +42,9 @@ struct CoupledBody {
   std::optional<ImposedMotion> imposed;    ///< imposed bodies
   BodyState state{};                       ///< current state of G
   BodyAcceleration acceleration{};         ///< of the last evaluation
-  BodyWrench wrench{};                     ///< pressure load of the last evaluation (free bodies)
+  bodies::Wrench2 wrench{};                ///< pressure load of the last evaluation (free bodies)
   /// Optional load added to the fluid's (a spring, a mooring line), evaluated at each stage.
-  std::function<BodyWrench(double t, const BodyState&)> external;
+  std::function<bodies::Wrench2(double t, const BodyState&)> external;
 };
 
 /// Options of the coupling.

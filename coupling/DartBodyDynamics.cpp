@@ -117,7 +117,7 @@ class DartBodyDynamics final : public BodyDynamics {
     body_->setName(spec.name);
   }
 
-  BodyAcceleration accelerations(const BodyState& s, const BodyWrench& w) override {
+  BodyAcceleration accelerations(const BodyState& s, const bodies::Wrench2& w) override {
     const auto n = static_cast<Eigen::Index>(coordinates_.size());
     Eigen::VectorXd q(n), dq(n);
     for (Eigen::Index i = 0; i < n; ++i) {

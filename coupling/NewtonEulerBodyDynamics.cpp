@@ -6,7 +6,8 @@ NewtonEulerBodyDynamics::NewtonEulerBodyDynamics(const RigidBodySpec& spec) : sp
   validateRigidBodySpec(spec_);
 }
 
-BodyAcceleration NewtonEulerBodyDynamics::accelerations(const BodyState&, const BodyWrench& w) {
+BodyAcceleration NewtonEulerBodyDynamics::accelerations(const BodyState&,
+                                                        const bodies::Wrench2& w) {
   BodyAcceleration a;
   if (spec_.dofs.contains(Dof::X)) a.ax = w.fx / spec_.mass_kg_per_m;
   if (spec_.dofs.contains(Dof::Y)) a.ay = w.fy / spec_.mass_kg_per_m - spec_.gravity_ms2;

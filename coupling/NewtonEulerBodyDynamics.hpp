@@ -14,7 +14,7 @@ class NewtonEulerBodyDynamics : public BodyDynamics {
   /// Checks the spec (validateRigidBodySpec).
   explicit NewtonEulerBodyDynamics(const RigidBodySpec& spec);
   /// The accelerations of the free DOFs under `w` plus gravity.
-  BodyAcceleration accelerations(const BodyState& s, const BodyWrench& w) override;
+  BodyAcceleration accelerations(const BodyState& s, const bodies::Wrench2& w) override;
 
  private:
   RigidBodySpec spec_;

@@ -12,7 +12,7 @@
 namespace slamsph::coupling {
 
 /// Applied wrench (gravity excluded) as a function of time and state.
-using WrenchFunction = std::function<BodyWrench(double t, const BodyState& s)>;
+using WrenchFunction = std::function<bodies::Wrench2(double t, const BodyState& s)>;
 
 /// RK3 adaptor: u = (x, y, θ, vx, vy, ω), L(u) = (vx, vy, ω, a_x, a_y, α).
 class RigidBodyStepper {

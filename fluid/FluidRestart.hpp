@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "bodies/RigidPose.hpp"
+#include "bodies/Pose2.hpp"
 
 namespace slamsph::fluid {
 

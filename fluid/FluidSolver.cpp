@@ -118,7 +118,8 @@ bool FluidSolver::hullsMovedTooFar(double dt_ahead) const {
     const double radius = walls_.hullRadius(static_cast<int>(k));
     const double moved =
         std::hypot(now.x - then.x, now.y - then.y) + std::abs(now.theta - then.theta) * radius +
-        dt_ahead * (std::hypot(motion.vx, motion.vy) + std::abs(motion.omega) * radius);
+        dt_ahead *
+            (std::hypot(motion.twist.vx, motion.twist.vy) + std::abs(motion.twist.omega) * radius);
     if (moved > 0.5 * prm_.skin) return true;
   }
   return false;
@@ -295,7 +296,7 @@ double FluidSolver::stableTimeStep() const {
   return prm_.cfl * dt;
 }
 
-HullWrench FluidSolver::ghostExchangeWrench(int k) {
+bodies::Wrench2 FluidSolver::ghostExchangeWrench(int k) {
   prepare(false);
   const std::size_t n = ps_.fluidCount();
   std::vector<double> fx(n), fy(n);
@@ -308,7 +309,7 @@ HullWrench FluidSolver::ghostExchangeWrench(int k) {
                                                    fy.data()});
   });
   const bodies::Pose2& g = walls_.hullMotion(k).pose;
-  HullWrench w;
+  bodies::Wrench2 w;
   for (std::size_t i = 0; i < n; ++i) {
     // Reaction on the hull: −(force of its ghosts on row i), acting on the line through x_i.
     w.fx -= fx[i];

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "bodies/Wrench2.hpp"
 #include "fluid/FluidRestart.hpp"
 #include "fluid/GhostBuilder.hpp"
 #include "fluid/NeighbourList.hpp"
@@ -51,13 +52,6 @@ struct FluidParams {
   /// jet running up a wall, can slip through.
   bool wall_push_out = true;
   DomainBox domain{-1e9, 1e9, -1e9, 1e9};  ///< particles leaving it are removed
-};
-
-/// Force and moment (about G) on a hull, per unit length, world frame.
-struct HullWrench {
-  double fx = 0.0;  ///< [N/m]
-  double fy = 0.0;  ///< [N/m]
-  double mz = 0.0;  ///< [N·m/m]
 };
 
 /// Counters a run reports.
@@ -121,7 +115,7 @@ class FluidSolver {
   std::size_t removeInsideHulls();
   /// Second estimate of the load on hull k: minus the momentum its ghosts give the fluid (the
   /// ghost terms of Σ m_i dv_i/dt), and its moment about G, from the current state.
-  HullWrench ghostExchangeWrench(int k);
+  bodies::Wrench2 ghostExchangeWrench(int k);
   /// Forces a ghost and neighbour rebuild at the next evaluation.
   void invalidateNeighbours() { force_rebuild_ = true; }
 

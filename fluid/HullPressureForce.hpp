@@ -10,7 +10,8 @@
 #include <vector>
 
 #include "bodies/HullPolygon.hpp"
-#include "bodies/RigidPose.hpp"
+#include "bodies/Pose2.hpp"
+#include "bodies/Wrench2.hpp"
 #include "fluid/ParticleSet.hpp"
 #include "fluid/PressureSensor.hpp"
 
@@ -25,10 +26,7 @@ struct HullForceParams {
 };
 
 /// Pressure load on the hull, per unit length, world frame.
-struct HullLoad {
-  double fx = 0.0;             ///< force x [N/m]
-  double fy = 0.0;             ///< force y [N/m]
-  double mz = 0.0;             ///< moment about G, counter-clockwise positive [N·m/m]
+struct HullLoad : bodies::Wrench2 {
   std::size_t samples = 0;     ///< particles projected onto the hull
   double wetted_length = 0.0;  ///< Σ dS_j [m]
 };

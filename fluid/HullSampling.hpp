@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "bodies/HullPolygon.hpp"
-#include "bodies/RigidPose.hpp"
+#include "bodies/Pose2.hpp"
 #include "bodies/Vec2.hpp"
 #include "fluid/ParticleSet.hpp"
 

@@ -8,7 +8,7 @@
 #include <span>
 
 #include "bodies/HullPolygon.hpp"
-#include "bodies/RigidPose.hpp"
+#include "bodies/Pose2.hpp"
 #include "bodies/Vec2.hpp"
 #include "fluid/ParticleSet.hpp"
 

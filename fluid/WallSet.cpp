@@ -148,9 +148,9 @@ void WallSet::placeHullPrimitive(Wall& w, const HullMotion& m) const {
     w.op.nx = -(b.y - a.y) / len;
     w.op.ny = (b.x - a.x) / len;
   }
-  w.op.wall_vx = m.vx;
-  w.op.wall_vy = m.vy;
-  w.op.omega = m.omega;
+  w.op.wall_vx = m.twist.vx;
+  w.op.wall_vy = m.twist.vy;
+  w.op.omega = m.twist.omega;
   w.op.gx = m.pose.x;
   w.op.gy = m.pose.y;
 }
@@ -261,8 +261,8 @@ bool WallSet::pushOutOfHull(int k, double& x, double& y, double& vx, double& vy)
   y += 2.0 * exit * n.y;
   const Vec2 at{x - exit * n.x, y - exit * n.y};  // where it crossed the boundary
   // Wall velocity at the contact point, V_M = V_G + ω × (M − G).
-  const double wx = m.vx - m.omega * (at.y - m.pose.y);
-  const double wy = m.vy + m.omega * (at.x - m.pose.x);
+  const double wx = m.twist.vx - m.twist.omega * (at.y - m.pose.y);
+  const double wy = m.twist.vy + m.twist.omega * (at.x - m.pose.x);
   const double vn = (vx - wx) * n.x + (vy - wy) * n.y;
   if (vn < 0.0) {
     vx -= 2.0 * vn * n.x;

@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "bodies/HullPolygon.hpp"
-#include "bodies/RigidPose.hpp"
+#include "bodies/Pose2.hpp"
+#include "bodies/Twist2.hpp"
 #include "bodies/Vec2.hpp"
 #include "fluid/MirrorOp.hpp"
 
@@ -15,10 +16,8 @@ namespace slamsph::fluid {
 
 /// Rigid motion of a hull at one Runge-Kutta stage.
 struct HullMotion {
-  bodies::Pose2 pose;  ///< position of G and heel angle θ
-  double vx = 0.0;     ///< velocity of G [m/s]
-  double vy = 0.0;     ///< velocity of G [m/s]
-  double omega = 0.0;  ///< angular velocity [rad/s]
+  bodies::Pose2 pose;    ///< position of G and heel angle θ
+  bodies::Twist2 twist;  ///< velocity of G and angular velocity
 };
 
 /// The walls of a scene. Segments have the fluid on their left (a → b); arcs have the fluid

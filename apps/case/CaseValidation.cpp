@@ -17,7 +17,7 @@
 #include "apps/case/BodyGeometry.hpp"
 #include "apps/case/CaseWriter.hpp"
 #include "bodies/HullPolygon.hpp"
-#include "bodies/RigidPose.hpp"
+#include "bodies/Pose2.hpp"
 #include "bodies/Vec2.hpp"
 #include "coupling/ImposedMotion.hpp"
 #include "fluid/PressureSensor.hpp"

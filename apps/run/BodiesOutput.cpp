@@ -49,7 +49,7 @@ void BodiesOutput::afterStep(RunContext& c) {
   for (std::size_t k = 0; k < system.bodies().size(); ++k) {
     const coupling::CoupledBody& b = system.bodies()[k];
     const fluid::HullLoad load = system.pressureLoad(k);
-    const fluid::HullWrench ghost = system.fluid().ghostExchangeWrench(static_cast<int>(k));
+    const bodies::Wrench2 ghost = system.fluid().ghostExchangeWrench(static_cast<int>(k));
     row.insert(row.end(), {b.state.x, b.state.y, b.state.theta, b.state.vx, b.state.vy,
                            b.state.omega, load.fx, load.fy, load.mz, ghost.fx, ghost.fy, ghost.mz});
   }

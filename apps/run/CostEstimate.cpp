@@ -15,7 +15,7 @@
 #include "apps/case/BodyGeometry.hpp"
 #include "apps/case/CaseError.hpp"
 #include "apps/run/Simulation.hpp"
-#include "bodies/RigidPose.hpp"
+#include "bodies/Pose2.hpp"
 #include "coupling/CoupledSystem.hpp"
 #include "coupling/ImposedMotion.hpp"
 #include "fluid/GradedLayout.hpp"

@@ -56,8 +56,7 @@ void ProfilesOutput::write(double t, coupling::CoupledSystem& system) const {
     for (std::size_t i = 0; i < s.size(); ++i)
       s[i] = per * (i + 0.5) / s.size();
     const auto rows = system.nearHull(k, fluid::sensorCandidateDistance(ps, prm));
-    const auto profile =
-        fluid::pressureProfile(ps, b.hull, {b.state.x, b.state.y, b.state.theta}, prm, s, rows);
+    const auto profile = fluid::pressureProfile(ps, b.hull, b.state.pose(), prm, s, rows);
     char name[96];
     std::snprintf(name, sizeof name, "%s%s%.6f.csv",
                   system.bodies().size() == 1 ? "" : b.name.c_str(),

@@ -73,7 +73,7 @@ void SensorsOutput::afterStep(RunContext& c) {
     const coupling::BodyState& st = c.system.bodies()[s.body].state;
     const auto rows =
         c.system.nearHull(s.body, fluid::sensorCandidateDistance(ps, s.sensor.params()));
-    row_.push_back(s.sensor.read(ps, {st.x, st.y, st.theta}, rows).p);
+    row_.push_back(s.sensor.read(ps, st.pose(), rows).p);
   }
   csv_.row(row_);
 }

@@ -96,8 +96,7 @@ fluid::FluidSolver buildFluid(const CaseConfig& cfg,
                               const std::vector<coupling::CoupledBody>& bodies) {
   fluid::WallSet walls = tankWalls(cfg);
   for (const coupling::CoupledBody& b : bodies) {
-    walls.addHull(b.hull.vertices(),
-                  {{b.state.x, b.state.y, b.state.theta}, b.state.vx, b.state.vy, b.state.omega});
+    walls.addHull(b.hull.vertices(), {b.state.pose(), b.state.twist()});
   }
   fluid::FluidSolver solver(fluidParams(cfg), initialParticles(cfg), std::move(walls));
   if (!bodies.empty()) solver.removeInsideHulls();

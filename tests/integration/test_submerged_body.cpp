@@ -61,7 +61,7 @@ TEST(SubmergedBody, BuoyancyFromBothEstimates) {
   // acoustic crossings of the tank after the start (c0 = 25 m/s, 1 m).
   const double t_avg = 0.3, t_end = 0.6;
   double t = 0.0, span = 0.0;
-  fluid::HullWrench load{}, ghost{};
+  bodies::Wrench2 load{}, ghost{};
   while (t < t_end) {
     sys.beginStep();
     const double dt = std::min(sys.fluid().stableTimeStep(), t_end - t);
@@ -77,7 +77,7 @@ TEST(SubmergedBody, BuoyancyFromBothEstimates) {
       span += dt;
     }
   }
-  for (fluid::HullWrench* w : {&load, &ghost}) {
+  for (bodies::Wrench2* w : {&load, &ghost}) {
     w->fx /= span;
     w->fy /= span;
   }

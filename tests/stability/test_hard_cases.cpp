@@ -27,7 +27,7 @@
 #include "bodies/HullPolygon.hpp"
 #include "bodies/HullShapes.hpp"
 #include "bodies/MassProperties.hpp"
-#include "bodies/RigidPose.hpp"
+#include "bodies/Pose2.hpp"
 
 namespace {
 

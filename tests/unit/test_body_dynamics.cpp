@@ -18,11 +18,11 @@
 #include "fluid/Rk3Ssp.hpp"
 
 namespace {
+using slamsph::bodies::Wrench2;
 using slamsph::coupling::BodyAcceleration;
 using slamsph::coupling::BodyBackend;
 using slamsph::coupling::BodyDynamics;
 using slamsph::coupling::BodyState;
-using slamsph::coupling::BodyWrench;
 using slamsph::coupling::Dof;
 using slamsph::coupling::DofSet;
 using slamsph::coupling::RigidBodySpec;
@@ -102,7 +102,7 @@ TEST_P(BodyDynamicsContract, GravityOnlyInAy) {
   const BodyState s{0.3, -1.2, 0.8, 1.5, -2.0, 3.0};
   for (DofSet dofs : allDofSets()) {
     auto body = make(spec(dofs));
-    const BodyAcceleration a = body->accelerations(s, BodyWrench{});
+    const BodyAcceleration a = body->accelerations(s, Wrench2{});
     const double ay = dofs.contains(Dof::Y) ? -kG : 0.0;
     // Round-off only: one articulated-body pass on O(1) numbers.
     expectRel(a.ay, ay, 1e-12, kG, dofs, "a_y");
@@ -118,7 +118,7 @@ TEST_P(BodyDynamicsContract, PureMomentGivesAlphaEqualsMOverI) {
   for (DofSet dofs : {DofSet::all(), DofSet{Dof::Theta}, DofSet{Dof::Y, Dof::Theta}}) {
     const RigidBodySpec sp = spec(dofs, 0.0);
     auto body = make(sp);
-    const BodyAcceleration a = body->accelerations(s, BodyWrench{0.0, 0.0, m_z});
+    const BodyAcceleration a = body->accelerations(s, Wrench2{0.0, 0.0, m_z});
     const double expected = m_z / sp.inertia_kgm2_per_m;
     // Round-off only: one articulated-body pass.
     expectRel(a.alpha, expected, 1e-12, expected, dofs, "alpha");
@@ -130,7 +130,7 @@ TEST_P(BodyDynamicsContract, PureMomentGivesAlphaEqualsMOverI) {
 // A force F at the world point G + r is F plus the moment r × F about G.
 TEST_P(BodyDynamicsContract, OffsetForceGivesMatchingAngularAcceleration) {
   const double fx = 4.0, fy = -7.5, rx = 0.35, ry = -0.2;
-  const BodyWrench w{fx, fy, rx * fy - ry * fx};
+  const Wrench2 w{fx, fy, rx * fy - ry * fx};
   const BodyState s{0.1, 0.2, -0.6, 0.0, 0.0, 1.0};
   for (DofSet dofs : {DofSet::all(), DofSet{Dof::Theta}}) {
     const RigidBodySpec sp = spec(dofs);
@@ -153,7 +153,7 @@ TEST_P(BodyDynamicsContract, OffsetForceGivesMatchingAngularAcceleration) {
 // Free fall under a constant wrench: each coordinate is quadratic in t, which RK3 integrates
 // exactly, so x, y, θ and their rates match the closed form to round-off, for every DOF set.
 TEST_P(BodyDynamicsContract, ConstantWrenchFreeFallIsExactWithRk3) {
-  const BodyWrench w{1.7, -0.9, 0.45};
+  const Wrench2 w{1.7, -0.9, 0.45};
   const BodyState free0{0.5, 10.0, 0.2, 0.8, 0.4, -1.1};
   const double dt = 0.01;
   const int steps = 100;
@@ -224,7 +224,7 @@ double springError(BodyBackend backend, double g, int steps) {
   RigidBodyStepper stepper(
       *body,
       [&](double, const BodyState& s) {
-        return BodyWrench{0.0, -k * (s.y - y_eq), 0.0};
+        return Wrench2{0.0, -k * (s.y - y_eq), 0.0};
       },
       BodyState{0.0, y0, 0.0, 0.0, v0, 0.0});
   const double dt = t_end / steps;

@@ -90,7 +90,7 @@ double springError(int steps) {
                                              {m, 0.01, g, coupling::DofSet{coupling::Dof::Y}, "s"});
   body.state = {0.0, y0, 0.0, 0.0, 0.0, 0.0};
   body.external = [=](double, const coupling::BodyState& s) {
-    return coupling::BodyWrench{0.0, -k * (s.y - y_eq), 0.0};
+    return bodies::Wrench2{0.0, -k * (s.y - y_eq), 0.0};
   };
   DryBodyScene scene(std::move(body), y0);
   coupling::CoupledSystem& sys = scene.system();

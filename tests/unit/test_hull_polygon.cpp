@@ -17,7 +17,7 @@
 
 #include "bodies/HullPolygon.hpp"
 #include "bodies/HullShapes.hpp"
-#include "bodies/RigidPose.hpp"
+#include "bodies/Pose2.hpp"
 
 using namespace slamsph::bodies;
 
@@ -322,7 +322,7 @@ TEST(HullShapes, CsvErrorsNameFileAndLine) {
   EXPECT_NE(csvError(missing).find(missing), std::string::npos);
 }
 
-TEST(RigidPose, RoundTripAndRotation) {
+TEST(Pose2, RoundTripAndRotation) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   for (int i = 0; i < 200; ++i) {
@@ -340,7 +340,7 @@ TEST(RigidPose, RoundTripAndRotation) {
   EXPECT_NEAR(w.y, 3.0, 1e-15);
 }
 
-TEST(RigidPose, PointVelocityMatchesFiniteDifference) {
+TEST(Pose2, PointVelocityMatchesFiniteDifference) {
   // G moves at constant velocity and the body spins at constant rate: the world velocity of a
   // body point is the time derivative of toWorld along that motion.
   const Vec2 vG{0.7, -5.0};

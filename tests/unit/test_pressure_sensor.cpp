@@ -12,7 +12,7 @@
 
 #include "bodies/HullPolygon.hpp"
 #include "bodies/HullShapes.hpp"
-#include "bodies/RigidPose.hpp"
+#include "bodies/Pose2.hpp"
 #include "fluid/HullPressureForce.hpp"
 #include "fluid/HullSampling.hpp"
 #include "fluid/PressureSensor.hpp"
