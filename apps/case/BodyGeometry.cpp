@@ -15,16 +15,18 @@ bodies::HullPolygon hullInShapeFrame(const BodyConfig& b) {
   switch (b.hull.shape) {
     case HullShapeKind::Wedge: {
       bodies::WedgeParams w;
-      w.deadrise_rad = b.hull.deadrise_deg * kDeg;
-      if (b.hull.port_deadrise_deg > 0.0) w.port_deadrise_rad = b.hull.port_deadrise_deg * kDeg;
-      w.half_breadth_m = b.hull.half_breadth_m;
-      w.side_height_m = b.hull.side_height_m;
+      w.deadrise_rad = b.hull.wedge.deadrise_deg * kDeg;
+      if (b.hull.wedge.port_deadrise_deg > 0.0)
+        w.port_deadrise_rad = b.hull.wedge.port_deadrise_deg * kDeg;
+      w.half_breadth_m = b.hull.wedge.half_breadth_m;
+      w.side_height_m = b.hull.wedge.side_height_m;
       return bodies::makeWedge(w);
     }
     case HullShapeKind::Cylinder:
-      return bodies::makeCylinder(b.hull.radius_m, static_cast<std::size_t>(b.hull.segments));
+      return bodies::makeCylinder(b.hull.cylinder.radius_m,
+                                  static_cast<std::size_t>(b.hull.cylinder.segments));
     case HullShapeKind::Polygon:
-      return bodies::readPolygonCsv(b.hull.polygon_csv);
+      return bodies::readPolygonCsv(b.hull.polygon.polygon_csv);
   }
   throw std::logic_error("unknown hull shape");
 }

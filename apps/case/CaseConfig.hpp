@@ -140,17 +140,32 @@ enum class HullShapeKind {
   Polygon    ///< vertices read from a CSV file
 };
 
-/// `[body.hull]`: the section shape, in its own frame with the keel (wedge), the centre
-/// (cylinder) or the CSV origin (polygon) at (0, 0).
+/// The keys of a wedge section (keel at (0, 0)).
+struct WedgeHullConfig {
+  double deadrise_deg = 30.0;       ///< deadrise angle (starboard side) [deg]
+  double port_deadrise_deg = -1.0;  ///< port deadrise [deg] (< 0: same as starboard)
+  double half_breadth_m = 0.25;     ///< half-breadth at the knuckles [m]
+  double side_height_m = 0.15;      ///< vertical sides above the knuckles (0: none) [m]
+};
+
+/// The keys of a circular section (centre at (0, 0)).
+struct CylinderHullConfig {
+  double radius_m = 0.1;  ///< radius [m]
+  int segments = 128;     ///< polygon edges [-]
+};
+
+/// The keys of a section read from a file (its CSV origin at (0, 0)).
+struct PolygonHullConfig {
+  std::string polygon_csv;  ///< CSV of x_m,y_m vertices (relative to the case file)
+};
+
+/// `[body.hull]`: the section shape, in its own frame, and the keys of each shape (those of the
+/// other shapes are accepted and kept, not used).
 struct HullConfig {
   HullShapeKind shape = HullShapeKind::Wedge;  ///< which shape
-  double deadrise_deg = 30.0;                  ///< wedge: deadrise angle (starboard side) [deg]
-  double port_deadrise_deg = -1.0;  ///< wedge: port deadrise [deg] (< 0: same as starboard)
-  double half_breadth_m = 0.25;     ///< wedge: half-breadth at the knuckles [m]
-  double side_height_m = 0.15;      ///< wedge: vertical sides above the knuckles (0: none) [m]
-  double radius_m = 0.1;            ///< cylinder: radius [m]
-  int segments = 128;               ///< cylinder: polygon edges [-]
-  std::string polygon_csv;  ///< polygon: CSV of x_m,y_m vertices (relative to the case file)
+  WedgeHullConfig wedge;                       ///< shape "wedge"
+  CylinderHullConfig cylinder;                 ///< shape "cylinder"
+  PolygonHullConfig polygon;                   ///< shape "polygon"
 };
 
 /// How a body moves (`body.mode`).

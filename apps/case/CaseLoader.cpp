@@ -146,29 +146,16 @@ void expectFile(const TableReader& reader, std::string_view key, const std::stri
 HullConfig readHull(TableReader reader, const std::string& case_file) {
   HullConfig hull;
   reader.readEnum("shape", hull.shape, hullShapeKindFromString, hullShapeKindNames());
-  if (reader.read("deadrise_deg", hull.deadrise_deg)) {
-    const bool ok = hull.deadrise_deg > 0.0 && hull.deadrise_deg < 90.0;
-    reader.expect(ok, "deadrise_deg", "a number in (0, 90)");
-  }
-  if (reader.read("port_deadrise_deg", hull.port_deadrise_deg)) {
-    const double port = hull.port_deadrise_deg;
-    reader.expect(port < 0.0 || (port > 0.0 && port < 90.0), "port_deadrise_deg",
-                  "a number < 0 (same as deadrise_deg) or in (0, 90)");
-  }
-  readPositive(reader, "half_breadth_m", hull.half_breadth_m);
-  readNonNegative(reader, "side_height_m", hull.side_height_m);
-  readPositive(reader, "radius_m", hull.radius_m);
-  if (reader.read("segments", hull.segments)) {
-    reader.expect(hull.segments >= 8, "segments", "an integer >= 8");
-  }
-  reader.read("polygon_csv", hull.polygon_csv);
+  readKeys(reader, wedgeKeys(), hull.wedge);
+  readKeys(reader, cylinderKeys(), hull.cylinder);
+  readKeys(reader, polygonKeys(), hull.polygon);
   reader.finish();
-  hull.polygon_csv = resolvePath(hull.polygon_csv, case_file);
+  hull.polygon.polygon_csv = resolvePath(hull.polygon.polygon_csv, case_file);
   if (hull.shape == HullShapeKind::Polygon) {
-    if (hull.polygon_csv.empty()) {
+    if (hull.polygon.polygon_csv.empty()) {
       reader.fail("polygon_csv", "missing: shape \"polygon\" needs the path of its vertex CSV");
     }
-    expectFile(reader, "polygon_csv", hull.polygon_csv);
+    expectFile(reader, "polygon_csv", hull.polygon.polygon_csv);
   }
   return hull;
 }

@@ -132,6 +132,61 @@ const std::vector<Key<LoadsConfig>>& loadsKeys() {
 }
 
 namespace {
+/// `port_deadrise_deg`: < 0 (the starboard angle) or in (0, 90).
+Key<WedgeHullConfig> portDeadrise() {
+  Key<WedgeHullConfig> k =
+      number("port_deadrise_deg", &WedgeHullConfig::port_deadrise_deg, "deg", any(),
+             "wedge: deadrise of the port (x < 0) side; < 0: same as "
+             "`deadrise_deg` (symmetric wedge)");
+  k.allowed = "< 0, or (0, 90)";
+  k.range.reset();
+  k.read = [](TableReader& r, WedgeHullConfig& w) {
+    if (!r.read("port_deadrise_deg", w.port_deadrise_deg)) return;
+    const double port = w.port_deadrise_deg;
+    r.expect(port < 0.0 || (port > 0.0 && port < 90.0), "port_deadrise_deg",
+             "a number < 0 (same as deadrise_deg) or in (0, 90)");
+  };
+  return k;
+}
+}  // namespace
+
+const std::vector<Key<WedgeHullConfig>>& wedgeKeys() {
+  using S = WedgeHullConfig;
+  static const std::vector<Key<S>> keys{
+      number("deadrise_deg", &S::deadrise_deg, "deg", open(0.0, 90.0),
+             "wedge: deadrise angle β of the starboard (x > 0) side"),
+      portDeadrise(),
+      number("half_breadth_m", &S::half_breadth_m, "m", positive(),
+             "wedge: half-breadth at the knuckles"),
+      number("side_height_m", &S::side_height_m, "m", nonNegative(),
+             "wedge: height of the vertical sides above the knuckles (0: none)"),
+  };
+  return keys;
+}
+
+const std::vector<Key<CylinderHullConfig>>& cylinderKeys() {
+  using S = CylinderHullConfig;
+  static const std::vector<Key<S>> keys{
+      number("radius_m", &S::radius_m, "m", positive(), "cylinder: radius R"),
+      integer("segments", &S::segments, "–", atLeast(8.0), "cylinder: number of polygon edges"),
+  };
+  return keys;
+}
+
+const std::vector<Key<PolygonHullConfig>>& polygonKeys() {
+  using S = PolygonHullConfig;
+  static const std::vector<Key<S>> keys{
+      text("polygon_csv", &S::polygon_csv,
+           "existing file of a simple, counter-clockwise polygon (≥ 3 vertices), required when "
+           "`shape = \"polygon\"`",
+           "polygon: CSV of `x_m,y_m` vertex rows, counter-clockwise, in the hull frame "
+           "(bodies/HullShapes.hpp); a clockwise or self-intersecting polygon is an error at this "
+           "key, with the CSV lines of the vertices at fault"),
+  };
+  return keys;
+}
+
+namespace {
 /// `profile_times_s`: an array of times, each ≥ 0, strictly increasing.
 Key<OutputConfig> profileTimes() {
   Key<OutputConfig> k{"profile_times_s",
@@ -223,12 +278,19 @@ std::vector<SchemaTable> schemaTables() {
   const std::string block_row =
       "| `block` | array of tables | – | none | ≥ 1 table when `layout = \"blocks\"` | the fluid "
       "rectangles, `[[fluid.block]]` |\n";
+  // The shape selects which of the shapes' keys are used; it is read by the loader.
+  const std::string hullShapeRow =
+      "| `shape` | string | – | `\"wedge\"` | `\"wedge\"`, `\"cylinder\"`, `\"polygon\"` | wedge "
+      "with optional vertical sides (keel at the origin); regular polygon approximating a circle "
+      "(centre at the origin, a vertex at the bottom); or polygon read from `polygon_csv` |\n";
   return {{"fluid", markdownRows(fluidKeys()) + block_row},
           {"physics", markdownRows(physicsKeys())},
           {"tank", markdownRows(tankKeys())},
           {"time", markdownRows(timeKeys())},
           {"neighbours", markdownRows(neighbourKeys())},
           {"loads", markdownRows(loadsKeys())},
+          {"body.hull", hullShapeRow + markdownRows(wedgeKeys()) + markdownRows(cylinderKeys()) +
+                            markdownRows(polygonKeys())},
           {"output", markdownRows(outputKeys())},
           {"run", markdownRows(runKeys())}};
 }

@@ -22,6 +22,12 @@ const std::vector<Key<TimeConfig>>& timeKeys();
 const std::vector<Key<NeighbourConfig>>& neighbourKeys();
 /// `[loads]`.
 const std::vector<Key<LoadsConfig>>& loadsKeys();
+/// `[body.hull]` keys of shape "wedge".
+const std::vector<Key<WedgeHullConfig>>& wedgeKeys();
+/// `[body.hull]` keys of shape "cylinder".
+const std::vector<Key<CylinderHullConfig>>& cylinderKeys();
+/// `[body.hull]` keys of shape "polygon" (the loader resolves and checks the path).
+const std::vector<Key<PolygonHullConfig>>& polygonKeys();
 /// `[output]`.
 const std::vector<Key<OutputConfig>>& outputKeys();
 /// `[run]`.

@@ -39,7 +39,7 @@ std::string shortNumber(double value) {
 // ---- hulls and velocity files ----------------------------------------------------------------
 
 /// The hull of `body` in its own frame. A polygon CSV that cannot be read or is not a simple
-/// counter-clockwise polygon fails at `hull.polygon_csv`.
+/// counter-clockwise polygon fails at `hull.polygon.polygon_csv`.
 bodies::HullPolygon buildHull(const BodyConfig& body, TableReader& body_reader) {
   try {
     return hullInShapeFrame(body);

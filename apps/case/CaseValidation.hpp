@@ -16,8 +16,8 @@ namespace slamsph::app {
 /// imposed body, places every sensor on its hull and checks that every hull starts clear of
 /// the tank walls, on the fluid side. `body_readers[i]` and `sensor_readers[i]` read
 /// `config.bodies[i]` and `config.sensors[i]` (sensor bodies already resolved). Throws
-/// CaseError at `hull.polygon_csv`, `velocity_csv`, `z_m`, `s_m`, `width_m`, `x_m` or `y_m`;
-/// for a CSV content error the message starts with the CSV's own `PATH:LINE:`.
+/// CaseError at `hull.polygon.polygon_csv`, `velocity_csv`, `z_m`, `s_m`, `width_m`, `x_m` or
+/// `y_m`; for a CSV content error the message starts with the CSV's own `PATH:LINE:`.
 void validateCaseGeometry(const CaseConfig& config, std::vector<TableReader>& body_readers,
                           const std::vector<TableReader>& sensor_readers);
 

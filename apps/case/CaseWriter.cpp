@@ -17,9 +17,6 @@ namespace {
 void writeNumber(std::ostream& out, std::string_view key, double value) {
   out << key << " = " << formatTomlNumber(value) << '\n';
 }
-void writeInteger(std::ostream& out, std::string_view key, long value) {
-  out << key << " = " << value << '\n';
-}
 void writeString(std::ostream& out, std::string_view key, std::string_view value) {
   out << key << " = " << tomlQuoted(value) << '\n';
 }
@@ -72,13 +69,9 @@ void writeDomain(std::ostream& out, const DomainConfig& domain) {
 void writeHull(std::ostream& out, const HullConfig& hull) {
   out << "\n[body.hull]\n";
   writeString(out, "shape", toString(hull.shape));
-  writeNumber(out, "deadrise_deg", hull.deadrise_deg);
-  writeNumber(out, "port_deadrise_deg", hull.port_deadrise_deg);
-  writeNumber(out, "half_breadth_m", hull.half_breadth_m);
-  writeNumber(out, "side_height_m", hull.side_height_m);
-  writeNumber(out, "radius_m", hull.radius_m);
-  writeInteger(out, "segments", hull.segments);
-  writeString(out, "polygon_csv", hull.polygon_csv);
+  writeKeys(out, wedgeKeys(), hull.wedge);
+  writeKeys(out, cylinderKeys(), hull.cylinder);
+  writeKeys(out, polygonKeys(), hull.polygon);
 }
 
 void writeBody(std::ostream& out, const BodyConfig& body) {

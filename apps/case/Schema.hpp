@@ -129,6 +129,18 @@ Key<S> flag(std::string name, bool S::*m, std::string doc) {
   return k;
 }
 
+/// A string of S; `allowed` says what it must be (for the docs; the loader checks it).
+template <class S>
+Key<S> text(std::string name, std::string S::*m, std::string allowed, std::string doc) {
+  Key<S> k{name, "string", "–", std::move(allowed), std::move(doc), std::nullopt, {}, {}, {}};
+  k.read = [name, m](TableReader& r, S& s) { r.read(name, s.*m); };
+  k.value = [m](const S& s) { return tomlQuoted(s.*m); };
+  k.write = [name, v = k.value](std::ostream& out, const S& s) {
+    out << name << " = " << v(s) << '\n';
+  };
+  return k;
+}
+
 /// An option of S, an enum spelt by `names` (parsed by `parse`, written by toString).
 template <class S, class E, class Parse>
 Key<S> choice(std::string name, E S::*m, Parse parse, std::vector<std::string> names,

@@ -207,9 +207,10 @@ double expectedFlowSpeed(const CaseConfig& cfg) {
   for (const BodyConfig& body : cfg.bodies) {
     double beta = 10.0 * kDeg;
     if (body.hull.shape == HullShapeKind::Wedge) {
-      const double port =
-          body.hull.port_deadrise_deg > 0.0 ? body.hull.port_deadrise_deg : body.hull.deadrise_deg;
-      beta = std::max(5.0, std::min(body.hull.deadrise_deg, port)) * kDeg;
+      const double port = body.hull.wedge.port_deadrise_deg > 0.0
+                              ? body.hull.wedge.port_deadrise_deg
+                              : body.hull.wedge.deadrise_deg;
+      beta = std::max(5.0, std::min(body.hull.wedge.deadrise_deg, port)) * kDeg;
     }
     u = std::max(u, bodySpeed(body, cfg) * std::numbers::pi / std::tan(beta));
   }

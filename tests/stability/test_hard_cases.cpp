@@ -107,10 +107,11 @@ bool allFinite(const std::vector<double>& v) {
 /// bodies/HullShapes (keel at the origin of the shape frame), G = cog_m or the centroid.
 HullPolygon hullAboutG(const slamsph::app::BodyConfig& b) {
   slamsph::bodies::WedgeParams w;
-  w.deadrise_rad = b.hull.deadrise_deg * kDeg;
-  if (b.hull.port_deadrise_deg > 0.0) w.port_deadrise_rad = b.hull.port_deadrise_deg * kDeg;
-  w.half_breadth_m = b.hull.half_breadth_m;
-  w.side_height_m = b.hull.side_height_m;
+  w.deadrise_rad = b.hull.wedge.deadrise_deg * kDeg;
+  if (b.hull.wedge.port_deadrise_deg > 0.0)
+    w.port_deadrise_rad = b.hull.wedge.port_deadrise_deg * kDeg;
+  w.half_breadth_m = b.hull.wedge.half_breadth_m;
+  w.side_height_m = b.hull.wedge.side_height_m;
   const HullPolygon shape = slamsph::bodies::makeWedge(w);
   const Vec2 g = b.cog_given ? Vec2{b.cog_x_m, b.cog_y_m} : slamsph::bodies::polygonCentroid(shape);
   return shape.translated(-g);

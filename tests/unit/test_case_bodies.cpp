@@ -61,13 +61,13 @@ TEST(CaseBodies, ValidCaseLoadsEveryBodyValue) {
   EXPECT_EQ(drop.velocity_csv, resolvedDataPath("valid_case_velocity.csv"));
   EXPECT_FALSE(drop.velocity_csv_down_positive);
   EXPECT_EQ(drop.hull.shape, HullShapeKind::Cylinder);
-  EXPECT_EQ(drop.hull.deadrise_deg, 25.0);
-  EXPECT_EQ(drop.hull.port_deadrise_deg, 35.0);
-  EXPECT_EQ(drop.hull.half_breadth_m, 0.3);
-  EXPECT_EQ(drop.hull.side_height_m, 0.0);
-  EXPECT_EQ(drop.hull.radius_m, 0.2);
-  EXPECT_EQ(drop.hull.segments, 64);
-  EXPECT_EQ(drop.hull.polygon_csv, resolvedDataPath("valid_case_hull.csv"));
+  EXPECT_EQ(drop.hull.wedge.deadrise_deg, 25.0);
+  EXPECT_EQ(drop.hull.wedge.port_deadrise_deg, 35.0);
+  EXPECT_EQ(drop.hull.wedge.half_breadth_m, 0.3);
+  EXPECT_EQ(drop.hull.wedge.side_height_m, 0.0);
+  EXPECT_EQ(drop.hull.cylinder.radius_m, 0.2);
+  EXPECT_EQ(drop.hull.cylinder.segments, 64);
+  EXPECT_EQ(drop.hull.polygon.polygon_csv, resolvedDataPath("valid_case_hull.csv"));
   const BodyConfig& floating = c.bodies[1];
   EXPECT_EQ(floating.name, "float");
   EXPECT_EQ(floating.mode, BodyMode::Free);
@@ -75,7 +75,7 @@ TEST(CaseBodies, ValidCaseLoadsEveryBodyValue) {
   EXPECT_EQ(floating.density_kgm3, 800.0);
   EXPECT_FALSE(floating.cog_given);
   EXPECT_EQ(floating.hull.shape, HullShapeKind::Polygon);
-  EXPECT_EQ(floating.hull.polygon_csv, resolvedDataPath("valid_case_hull.csv"));
+  EXPECT_EQ(floating.hull.polygon.polygon_csv, resolvedDataPath("valid_case_hull.csv"));
 }
 
 TEST(CaseBodies, ValidCaseLoadsEverySensorValue) {
