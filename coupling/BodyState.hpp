@@ -16,20 +16,13 @@
 
 namespace slamsph::coupling {
 
-/// Kinematic state of a planar rigid body: position of G and heading, and their rates, in the
-/// world frame.
-struct BodyState {
-  double x = 0.0;      ///< world x of G [m]
-  double y = 0.0;      ///< world y of G [m]
-  double theta = 0.0;  ///< rotation of the body axes from the world axes [rad], CCW positive
-  double vx = 0.0;     ///< velocity of G along x [m/s]
-  double vy = 0.0;     ///< velocity of G along y [m/s]
-  double omega = 0.0;  ///< angular velocity about ẑ [rad/s]
-
+/// Kinematic state of a planar rigid body: its pose (position of G and heading) and its twist
+/// (their rates), world frame; the six numbers the coupled RK3 integrates, as x, y, θ, vx, vy, ω.
+struct BodyState : bodies::Pose2, bodies::Twist2 {
   /// The position part.
-  bodies::Pose2 pose() const { return {x, y, theta}; }
+  const bodies::Pose2& pose() const { return *this; }
   /// The velocity part.
-  bodies::Twist2 twist() const { return {vx, vy, omega}; }
+  const bodies::Twist2& twist() const { return *this; }
 };
 
 /// Accelerations of G and the angular acceleration; zero for a DOF that is not free.

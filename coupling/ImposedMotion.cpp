@@ -195,8 +195,8 @@ ImposedDisplacement ImposedMotion::displacementBetween(double t0, double t1) con
 BodyState ImposedMotion::stateAt(double t, double t0, const BodyState& pose_at_t0) const {
   const ImposedDisplacement d = displacementBetween(t0, t);
   const ImposedVelocity v = velocityAt(t);
-  return {
-      pose_at_t0.x + d.dx, pose_at_t0.y + d.dy, pose_at_t0.theta + d.dtheta, v.vx, v.vy, v.omega};
+  return {{pose_at_t0.x + d.dx, pose_at_t0.y + d.dy, pose_at_t0.theta + d.dtheta},
+          {v.vx, v.vy, v.omega}};
 }
 
 }  // namespace slamsph::coupling

@@ -18,7 +18,7 @@ void RigidBodyStepper::saveState() {
 void RigidBodyStepper::evaluateRates(double t) {
   const bodies::Wrench2 w = wrench_ ? wrench_(t, state_) : bodies::Wrench2{};
   const BodyAcceleration acc = dynamics_.accelerations(state_, w);
-  rate_ = {state_.vx, state_.vy, state_.omega, acc.ax, acc.ay, acc.alpha};
+  rate_ = {{state_.vx, state_.vy, state_.omega}, {acc.ax, acc.ay, acc.alpha}};
 }
 
 void RigidBodyStepper::stageUpdate(double a, double b, double dt) {

@@ -168,7 +168,7 @@ Checkpoint readCheckpoint(const std::string& path) {
   h5::Handle bo = h5::checked(H5Gopen2(file.get(), "bodies", H5P_DEFAULT), H5Gclose, what);
   const std::vector<double> s = h5::readDoubles(bo.get(), "state", what + ":/bodies");
   for (std::size_t k = 0; k + 5 < s.size(); k += 6)
-    c.bodies.push_back({s[k], s[k + 1], s[k + 2], s[k + 3], s[k + 4], s[k + 5]});
+    c.bodies.push_back({{s[k], s[k + 1], s[k + 2]}, {s[k + 3], s[k + 4], s[k + 5]}});
   return c;
 }
 

@@ -19,7 +19,7 @@ coupling::CoupledBody buildBody(const BodyConfig& b, double gravity_ms2) {
   // The reference point (hull-frame origin) is placed at (x_m, y_m), heeled about it.
   const bodies::Pose2 ref{b.x_m, b.y_m, b.heel_deg * kDeg};
   const bodies::Vec2 g_world = ref.toWorld(g);
-  body.state = {g_world.x, g_world.y, ref.theta, b.vx_ms, b.vy_ms, b.omega_degs * kDeg};
+  body.state = {{g_world.x, g_world.y, ref.theta}, {b.vx_ms, b.vy_ms, b.omega_degs * kDeg}};
   switch (b.mode) {
     case BodyMode::Fixed:
       body.mode = coupling::MotionMode::Fixed;
