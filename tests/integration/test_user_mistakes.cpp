@@ -208,18 +208,17 @@ TEST(UserMistakes, OverlappingBodiesAreNamedUnlessContactIsIntended) {
 
 TEST(UserMistakes, SetReachesBodiesAndSensorsByName) {
   const fs::path dir = tmpDir("set_bodies");
-  const Outcome r = slamsph({"check", kWedge, "--set", "body.wedge.hull.wedge.deadrise_deg=20",
-                             "--set", "body.wedge.vy_ms=-3", "--set", "sensor.P_keel_2cm.z_m=0.05"},
+  const Outcome r = slamsph({"check", kWedge, "--set", "body.wedge.hull.deadrise_deg=20", "--set",
+                             "body.wedge.vy_ms=-3", "--set", "sensor.P_keel_2cm.z_m=0.05"},
                             dir);
   ASSERT_EQ(r.exit_status, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "deadrise_deg = 20.0")) << r.output;
   EXPECT_TRUE(contains(r.output, "vy_ms = -3.0")) << r.output;
   EXPECT_TRUE(contains(r.output, "z_m = 0.05")) << r.output;
-  const Outcome range =
-      slamsph({"check", kWedge, "--set", "body.wedge.hull.wedge.deadrise_deg=95"}, dir);
+  const Outcome range = slamsph({"check", kWedge, "--set", "body.wedge.hull.deadrise_deg=95"}, dir);
   EXPECT_EQ(range.exit_status, 2);
   EXPECT_TRUE(contains(range.output,
-                       "--set: key 'body[0].hull.wedge.deadrise_deg': expected a number "
+                       "--set: key 'body[0].hull.deadrise_deg': expected a number "
                        "in (0, 90), got 95"))
       << range.output;
   const Outcome unknown = slamsph({"check", kWedge, "--set", "body.hull.y_m=1"}, dir);
@@ -230,8 +229,7 @@ TEST(UserMistakes, SetReachesBodiesAndSensorsByName) {
       {"study", std::string(SLAMSPH_SOURCE_DIR) + "/cases/studies/deadrise.toml", "--dry-run"},
       dir);
   EXPECT_EQ(study.exit_status, 0) << study.output;
-  EXPECT_TRUE(contains(study.output, "--set body.wedge.hull.wedge.deadrise_deg=10.0"))
-      << study.output;
+  EXPECT_TRUE(contains(study.output, "--set body.wedge.hull.deadrise_deg=10.0")) << study.output;
 }
 
 // ---- 6. full disks and killed writers -------------------------------------------------------

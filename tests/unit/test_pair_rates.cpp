@@ -142,6 +142,13 @@ TEST(PairRates, EveryTermTogetherMatchesBruteForce) {
   expectSameRates(0.1, 0.1, 9.81, 3.0);
 }
 
+TEST(PairRates, EveryCombinationOfOptionalTermsMatchesBruteForce) {
+  // Each of the 2^3 sets of optional terms is its own compiled loop (fluid/terms/TermSet.hpp).
+  for (int set = 0; set < 8; ++set) {
+    expectSameRates((set & 1) ? 0.1 : 0.0, (set & 2) ? 0.1 : 0.0, 9.81, (set & 4) ? 3.0 : 0.0);
+  }
+}
+
 TEST(PairRates, RiemannDissipationConservesMomentumAndDissipates) {
   // Its share of the rates (with it minus without) on the cloud: Σ m_i a_i = 0, as the term is
   // antisymmetric in (i, j), and Σ m_i v_i·a_i < 0, as it acts only against approach.
