@@ -51,8 +51,8 @@ TEST(HydrostaticTank, StaysAtRestWithHydrostaticPressure) {
     }
   }
   EXPECT_EQ(mass, mass0);  // masses are constant and nothing was removed: exact
-  EXPECT_LT(worst, 0.03);  // the bound on the hydrostatic pressure
-  EXPECT_LT(vmax, 0.01 * std::sqrt(g * depth));  // the bound on spurious currents
+  EXPECT_LT(worst, 0.03);  // 3 %: the accuracy asked of the hydrostatic pressure
+  EXPECT_LT(vmax, 0.01 * std::sqrt(g * depth));  // 1 % of √(g·depth): spurious currents at rest
   EXPECT_GT(checked, 800);
   std::printf("worst relative pressure error %.4f, vmax/sqrt(gH) %.5f\n", worst,
               vmax / std::sqrt(g * depth));

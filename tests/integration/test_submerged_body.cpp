@@ -84,8 +84,10 @@ TEST(SubmergedBody, BuoyancyFromBothEstimates) {
   const double area = 0.2 * 0.2, expected = 1000.0 * 9.81 * area;
   std::printf("buoyancy %.1f N/m, mean over %.1f-%.1f s: pressure %.1f, ghost %.1f\n", expected,
               t_avg, t_end, load.fy, ghost.fy);
-  EXPECT_NEAR(load.fy, expected, 0.03 * expected);   // the bound
-  EXPECT_NEAR(ghost.fy, expected, 0.03 * expected);  // the bound
-  EXPECT_NEAR(load.fx, 0.0, 0.03 * expected);        // symmetric: no side force
+  EXPECT_NEAR(load.fy, expected,
+              0.03 * expected);  // 3 %: the accuracy asked of a body's load at rest
+  EXPECT_NEAR(ghost.fy, expected,
+              0.03 * expected);                // 3 %: the accuracy asked of a body's load at rest
+  EXPECT_NEAR(load.fx, 0.0, 0.03 * expected);  // symmetric: no side force
   EXPECT_NEAR(ghost.fx, 0.0, 0.03 * expected);
 }

@@ -194,7 +194,7 @@ TEST_P(BodyDynamicsContract, ConstantWrenchFreeFallIsExactWithRk3) {
   }
 }
 
-// The free fall without any load: y = y0 + v0·t − g·t²/2 in 1 and 3 DOF.
+// Free fall without any load: y = y0 + v0·t − g·t²/2 in 1 and 3 DOF.
 TEST_P(BodyDynamicsContract, FreeFallMatchesBallisticLaw) {
   for (DofSet dofs : {DofSet{Dof::Y}, DofSet::all()}) {
     auto body = make(spec(dofs));
@@ -241,7 +241,7 @@ TEST_P(BodyDynamicsContract, SpringConvergesAtThirdOrder) {
   for (double g : {0.0, kG}) {
     const double e1 = springError(GetParam(), g, 60), e2 = springError(GetParam(), g, 120),
                  e3 = springError(GetParam(), g, 240);
-    // Third order: ratio → 8 when dt halves; ≥ 7 is the acceptance bound.
+    // Third order: ratio → 8 when dt halves; ≥ 7 leaves room for round-off; second order gives 4.
     EXPECT_GE(e1 / e2, 7.0) << "g = " << g;
     EXPECT_GE(e2 / e3, 7.0) << "g = " << g;
     EXPECT_LE(e1 / e2, 9.0) << "g = " << g;  // and not better than third order by accident

@@ -104,7 +104,7 @@ double springError(int steps) {
 
 TEST(CoupledIntegrator, IsThirdOrderOnASpring) {
   const double e1 = springError(100), e2 = springError(200), e3 = springError(400);
-  EXPECT_GE(e1 / e2, 7.0);  // third order: 8 when dt halves; 7 is the bound
+  EXPECT_GE(e1 / e2, 7.0);  // third order: 8 when dt halves; ≥ 7 leaves room for round-off
   EXPECT_GE(e2 / e3, 7.0);
   EXPECT_LE(e1 / e2, 9.0);
 }

@@ -33,7 +33,8 @@ TEST(GhostCompleteness, RectangularTankIncludingCorners) {
     const double d_wall = std::min({p.x[i], width - p.x[i], p.y[i]});
     const bool below_surface = height - p.y[i] > 2.0 * h;  // the top is a free surface
     if (d_wall < 2.0 * h && below_surface) {
-      EXPECT_NEAR(s[i], 1.0, 0.02) << "x = " << p.x[i] << " y = " << p.y[i];  // issue's bound
+      EXPECT_NEAR(s[i], 1.0, 0.02)
+          << "x = " << p.x[i] << " y = " << p.y[i];  // 2 %: the completeness asked near walls
       ++checked;
       if (p.y[i] < 2.0 * h && (p.x[i] < 2.0 * h || width - p.x[i] < 2.0 * h)) ++corners;
     }
@@ -66,7 +67,8 @@ TEST(GhostCompleteness, HalfDiscBasin) {
   for (std::size_t i = 0; i < p.fluidCount(); ++i) {
     const double d_wall = radius - std::hypot(p.x[i], p.y[i]);
     if (d_wall < 2.0 * h && -p.y[i] > 2.0 * h) {
-      EXPECT_NEAR(s[i], 1.0, 0.02) << "x = " << p.x[i] << " y = " << p.y[i];  // issue's bound
+      EXPECT_NEAR(s[i], 1.0, 0.02)
+          << "x = " << p.x[i] << " y = " << p.y[i];  // 2 %: the completeness asked near walls
       ++checked;
     }
   }

@@ -30,7 +30,7 @@ TEST(CubicSplineKernel, IntegratesToOne) {
   for (double h : {0.001, 0.0123, 1.0}) {
     const double integral = radialIntegral(
         [h](double r) { return 2.0 * M_PI * r * CubicSplineKernel::value(r, h); }, h, 2000);
-    EXPECT_NEAR(integral, 1.0, 1e-8) << "h = " << h;  // 1e-8: the quadrature tolerance
+    EXPECT_NEAR(integral, 1.0, 1e-8) << "h = " << h;  // 1e-8: far above the quadrature's own error
   }
 }
 

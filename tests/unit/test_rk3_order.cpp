@@ -26,7 +26,7 @@ double errorAt(double t_end, int steps) {
 
 TEST(Rk3Ssp, IsThirdOrder) {
   const double e1 = errorAt(2.0, 40), e2 = errorAt(2.0, 80), e3 = errorAt(2.0, 160);
-  // Third order: ratio → 8 when dt halves; ≥ 7 is the acceptance bound.
+  // Third order: ratio → 8 when dt halves; ≥ 7 leaves room for round-off; second order gives 4.
   EXPECT_GE(e1 / e2, 7.0);
   EXPECT_GE(e2 / e3, 7.0);
   EXPECT_LE(e1 / e2, 9.0);  // and not better than third order by accident
