@@ -5,7 +5,7 @@
 ///
 /// Square column (their Table 1, n^2 = 1): the table's own convention fixes the time origin,
 /// T = 0.80 at Z = 1.44; the simulated record is given the same origin (nothing is fitted).
-/// The bounds are in its time tau = t sqrt(2g/L): within 5% for tau <= 1.5, within 12%
+/// The bounds asked of the front are in the time tau = t sqrt(2g/L): within 5% for tau <= 1.5, 12%
 /// up to tau = 3. For this column Martin & Moyce's own time is T = t sqrt(g/a) = tau / sqrt(2);
 /// the 5% bound is held for T <= 1.5 as well. The 12% bound up to T = 3 is not: the free-slip,
 /// inviscid front's late lead reaches 11.7% at T = 2.87 at h0 = 8 mm and grows with resolution.
@@ -13,7 +13,7 @@
 /// Column of height 2a (Table 2, n^2 = 2): one constant time-origin offset, fitted by least
 /// squares and bounded by 0.3 in T (about the gate-opening time); the shape of Z(T) must then
 /// match within 12% up to T = 3 and within 5% for 0.8 <= T <= 1.5. Its first point (T = 0.41,
-/// Z = 1.11) is 8% off after the shift (0.4% without it), so the 5% for all T <= 1.5
+/// Z = 1.11) is 8% off after the shift (0.4% without it), so the 5% asked for all T <= 1.5
 /// is not held on this record. The record's early phase is slower than the flow explains:
 /// from Z = 1.11 to 1.44 it takes 0.55 sqrt(a/g) of physical time, against 0.37
 /// sqrt(a/g) for the lower, square column of Table 1, while the higher column has the higher
@@ -138,8 +138,8 @@ TEST(DamBreak, SurgeFrontMatchesMartinMoyce) {
   std::printf("time-origin offset %.3f, worst error %.3f (0.8<=T<=1.5), %.3f (T<=3)\n", best,
               worst_early, worst_late);
   EXPECT_LT(std::abs(best), 0.3 - 1e-9);  // the fit must not sit on its bound
-  EXPECT_LT(worst_early, 0.05);           // the 5% bound, on 0.8 <= T <= 1.5
-  EXPECT_LT(worst_late, 0.12);            // the bound for T <= 3
+  EXPECT_LT(worst_early, 0.05);           // 5% on 0.8 <= T <= 1.5 (above)
+  EXPECT_LT(worst_late, 0.12);            // 12% for T <= 3 (above)
 }
 
 TEST(DamBreak, SquareColumnFrontMatchesMartinMoyceTable1) {
