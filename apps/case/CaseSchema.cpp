@@ -14,7 +14,7 @@ const std::vector<Key<FluidConfig>>& fluidKeys() {
   static const std::vector<Key<S>> keys{
       number("rho0_kgm3", &S::rho0_kgm3, "kg/m³", positive(), "reference density ρ₀"),
       number("c0_ms", &S::c0_ms, "m/s", positive(), "numerical sound speed c₀ of the Tait EOS"),
-      number("gamma", &S::gamma, "–", above(1.0), "Tait exponent γ"),
+      number("gamma", &S::gamma, "–", greaterThan(1.0), "Tait exponent γ"),
       number("p0_pa", &S::p0_pa, "Pa", nonNegative(), "background pressure added to the Tait EOS"),
       number("h0_m", &S::h0_m, "m", positive(), "smoothing length h₀ of the finest particles"),
       number("h_over_dx", &S::h_over_dx, "–", closed(1.0, 3.0),
@@ -250,7 +250,7 @@ const std::vector<Key<RunConfig>>& runKeys() {
       number("density_min_ratio", &S::density_min_ratio, "–", open(0.0, 1.0),
              "the run fails (last good state kept, exit 3) when some ρ/ρ0 falls below this: a "
              "blow-up guard, not an accuracy check"),
-      number("density_max_ratio", &S::density_max_ratio, "–", above(1.0),
+      number("density_max_ratio", &S::density_max_ratio, "–", greaterThan(1.0),
              "the run fails when some ρ/ρ0 rises above this"),
       number("mach_limit", &S::mach_limit, "–", positive(),
              "bulk Mach number of weak compressibility: max(90th-percentile particle speed, body "

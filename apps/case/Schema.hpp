@@ -54,7 +54,7 @@ inline Range nonNegative() {
   return {Range::Kind::NonNegative};
 }
 /// > lo
-inline Range above(double lo) {
+inline Range greaterThan(double lo) {
   return {Range::Kind::Above, lo};
 }
 /// ≥ lo

@@ -31,7 +31,7 @@ void visitClock(RunClock& c, Visit&& visit) {
 }
 
 /// Every float64 attribute of the root that is not a fixed clock field: the schedules.
-std::map<std::string, double> readSchedule(hid_t file, const std::string& what) {
+std::map<std::string, double, std::less<>> readSchedule(hid_t file, const std::string& what) {
   std::vector<std::string> names;
   auto collect = [](hid_t, const char* name, const H5A_info_t*, void* op) -> herr_t {
     static_cast<std::vector<std::string>*>(op)->push_back(name);
@@ -41,7 +41,7 @@ std::map<std::string, double> readSchedule(hid_t file, const std::string& what) 
   RunClock fixed;
   std::vector<std::string> fixed_names;
   visitClock(fixed, [&](const char* name, double&) { fixed_names.emplace_back(name); });
-  std::map<std::string, double> schedule;
+  std::map<std::string, double, std::less<>> schedule;
   for (const std::string& name : names) {
     if (std::find(fixed_names.begin(), fixed_names.end(), name) != fixed_names.end()) continue;
     h5::Handle attr = h5::checked(H5Aopen(file, name.c_str(), H5P_DEFAULT), H5Aclose, what);
@@ -62,11 +62,16 @@ std::vector<double> flattenPoses(const std::vector<bodies::Pose2>& poses) {
 
 }  // namespace
 
-double RunClock::scheduled(const std::string& key, const std::string& fallback) const {
+double& RunClock::entry(std::string_view key) {
+  if (auto it = schedule.find(key); it != schedule.end()) return it->second;
+  return schedule.emplace(std::string(key), 0.0).first->second;
+}
+
+double RunClock::scheduled(std::string_view key, std::string_view fallback) const {
   if (auto it = schedule.find(key); it != schedule.end()) return it->second;
   if (auto it = schedule.find(fallback); !fallback.empty() && it != schedule.end())
     return it->second;
-  throw std::runtime_error("the checkpoint has no schedule entry " + key);
+  throw std::runtime_error("the checkpoint has no schedule entry " + std::string(key));
 }
 
 void writeCheckpoint(const std::string& path, const Checkpoint& c) {

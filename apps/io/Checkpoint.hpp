@@ -12,8 +12,10 @@
 /// `removed_mass`; group `/bodies` with float64 state (bodies × 6: x, y, θ, vx, vy, ω).
 
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "coupling/BodyState.hpp"
@@ -31,12 +33,15 @@ struct RunClock {
   long mach_steps = 0;          ///< consecutive steps above the Mach limit
   /// The outputs' schedules, each entry owned by one output under its own name (e.g.
   /// `next_output_s`, the time of the next fields snapshot): checkpointed as they are.
-  std::map<std::string, double> schedule;
+  /// Looked up by string_view: an output's per-step lookup allocates nothing.
+  std::map<std::string, double, std::less<>> schedule;
 
+  /// The schedule entry `key`, made (0) when missing.
+  double& entry(std::string_view key);
   /// The schedule entry `key`; `fallback` (when given) is read where `key` is missing, for a
   /// checkpoint written before that output had an entry of its own. Throws std::runtime_error
   /// when neither is there.
-  double scheduled(const std::string& key, const std::string& fallback = "") const;
+  double scheduled(std::string_view key, std::string_view fallback = {}) const;
 };
 
 /// One checkpoint.

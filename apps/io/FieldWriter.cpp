@@ -123,17 +123,11 @@ struct DatasetSpec {
   const char* units;
 };
 
-void writeDataset(hid_t group, std::size_t n, const DatasetSpec& spec, const std::string& what) {
+void writeSnapshotDataset(hid_t group, std::size_t n, const DatasetSpec& spec,
+                          const std::string& what) {
   const hsize_t dims = n;
-  Handle space = checked(H5Screate_simple(1, &dims, nullptr), H5Sclose, what);
-  Handle dcpl = untimedCreation(H5P_DATASET_CREATE, what);
-  Handle dset = checked(H5Dcreate2(group, spec.name, spec.file_type, space.get(), H5P_DEFAULT,
-                                   dcpl.get(), H5P_DEFAULT),
-                        H5Dclose, what + "/" + spec.name);
-  if (n > 0) {
-    checkStatus(H5Dwrite(dset.get(), spec.mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, spec.data),
-                what + "/" + spec.name);
-  }
+  Handle dset = h5::writeDataset(group, spec.name, 1, &dims, spec.file_type, spec.mem_type,
+                                 spec.data, n == 0, what);
   writeStringAttribute(dset.get(), "units", spec.units, what + "/" + spec.name);
 }
 
@@ -290,7 +284,7 @@ void FieldWriter::write(double time_s, const FieldView& v) {
       checkStatus(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &time_s), what + " time_s");
     }
     for (const DatasetSpec& spec : specs)
-      writeDataset(group.get(), v.n, spec, what);
+      writeSnapshotDataset(group.get(), v.n, spec, what);
     checkStatus(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "cannot flush " + h5_path_);
   }
   entries_.push_back(entry);

@@ -114,33 +114,33 @@ Handle untimedCreation(hid_t cls, const std::string& what) {
   return plist;
 }
 
+Handle writeDataset(hid_t parent, const char* name, int rank, const hsize_t* dims, hid_t file_type,
+                    hid_t mem_type, const void* data, bool empty, const std::string& what) {
+  Handle space = checked(H5Screate_simple(rank, dims, nullptr), H5Sclose, what);
+  Handle dcpl = untimedCreation(H5P_DATASET_CREATE, what);
+  Handle dset = checked(
+      H5Dcreate2(parent, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+      H5Dclose, what + "/" + name);
+  if (!empty) {
+    checkStatus(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+                what + "/" + name);
+  }
+  return dset;
+}
+
 void writeDoubles(hid_t parent, const char* name, std::span<const double> data, std::size_t cols,
                   const std::string& what) {
   cols = std::max<std::size_t>(cols, 1);
   const hsize_t dims[2] = {data.size() / cols, cols};
-  Handle space = checked(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose, what);
-  Handle dcpl = untimedCreation(H5P_DATASET_CREATE, what);
-  Handle dset = checked(
-      H5Dcreate2(parent, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-      H5Dclose, what + "/" + name);
-  if (!data.empty()) {
-    checkStatus(H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
-                what + "/" + name);
-  }
+  writeDataset(parent, name, cols == 1 ? 1 : 2, dims, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+               data.data(), data.empty(), what);
 }
 
 void writeInt64s(hid_t parent, const char* name, std::span<const std::int64_t> data,
                  const std::string& what) {
   const hsize_t dims = data.size();
-  Handle space = checked(H5Screate_simple(1, &dims, nullptr), H5Sclose, what);
-  Handle dcpl = untimedCreation(H5P_DATASET_CREATE, what);
-  Handle dset = checked(
-      H5Dcreate2(parent, name, H5T_STD_I64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-      H5Dclose, what + "/" + name);
-  if (!data.empty()) {
-    checkStatus(H5Dwrite(dset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
-                what + "/" + name);
-  }
+  writeDataset(parent, name, 1, &dims, H5T_STD_I64LE, H5T_NATIVE_INT64, data.data(), data.empty(),
+               what);
 }
 
 std::vector<double> readDoubles(hid_t parent, const char* name, const std::string& what) {

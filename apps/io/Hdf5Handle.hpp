@@ -80,6 +80,12 @@ double readDoubleAttribute(hid_t object, const char* name, const std::string& wh
 /// without modification times: the same data then gives a byte-identical file.
 Handle untimedCreation(hid_t cls, const std::string& what);
 
+/// Writes the dataset `name` of `rank` dimensions `dims` (file type `file_type`) from `data`
+/// (memory type `mem_type`; nothing is written when `empty`) into `parent`, without creation
+/// times; returns the open dataset (for its attributes).
+Handle writeDataset(hid_t parent, const char* name, int rank, const hsize_t* dims, hid_t file_type,
+                    hid_t mem_type, const void* data, bool empty, const std::string& what);
+
 /// dimension); `data` holds rows·cols values in row-major order.
 void writeDoubles(hid_t parent, const char* name, std::span<const double> data, std::size_t cols,
                   const std::string& what);

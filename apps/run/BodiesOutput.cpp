@@ -21,7 +21,7 @@ std::vector<std::string> header(const std::vector<coupling::CoupledBody>& bodies
 }  // namespace
 
 bool dueEvery(RunClock& clk, const char* key, double every_s) {
-  double& next = clk.schedule[key];
+  double& next = clk.entry(key);
   if (clk.t < next - 1e-12) return false;
   next = every_s > 0.0 ? next + every_s : clk.t;
   return true;
@@ -34,7 +34,7 @@ BodiesOutput::BodiesOutput(const std::string& out_dir, bool resume, double every
       every_s_(every_s) {}
 
 void BodiesOutput::start(RunContext& c) {
-  c.clk.schedule[kNext] = c.clk.t;
+  c.clk.entry(kNext) = c.clk.t;
   afterStep(c);
 }
 

@@ -21,7 +21,7 @@ CheckpointOutput::CheckpointOutput(std::string path, std::string case_toml, doub
       end_s_(end_s) {}
 
 void CheckpointOutput::start(RunContext& c) {
-  c.clk.schedule[kNext] = every_s_ > 0.0 ? (std::floor(c.clk.t / every_s_) + 1.0) * every_s_ : 0.0;
+  c.clk.entry(kNext) = every_s_ > 0.0 ? (std::floor(c.clk.t / every_s_) + 1.0) * every_s_ : 0.0;
   last_wall_ = c.now();
 }
 
@@ -30,7 +30,7 @@ void CheckpointOutput::resume(RunContext& c) {
 }
 
 void CheckpointOutput::afterStep(RunContext& c) {
-  double& next = c.clk.schedule[kNext];
+  double& next = c.clk.entry(kNext);
   const bool due = (every_s_ > 0.0 && c.clk.t >= next - 1e-12) ||
                    (every_wall_s_ > 0.0 && c.wall_s - last_wall_ >= every_wall_s_);
   if (every_s_ > 0.0) {

@@ -24,23 +24,23 @@ void EnergyOutput::write(RunContext& c) {
   const fluid::FluidSolver& f = c.system.fluid();
   const fluid::EnergyBudget e = fluid::energyBudget(f.particles(), f.eos(), gravity_);
   csv_.row({c.clk.t, e.kinetic, e.potential, e.compressive, e.total(), e.mass});
-  c.clk.schedule[kLast] = c.clk.t;
+  c.clk.entry(kLast) = c.clk.t;
 }
 
 void EnergyOutput::start(RunContext& c) {
-  c.clk.schedule[kNext] = cadence_.first(c.clk.t);
+  c.clk.entry(kNext) = cadence_.first(c.clk.t);
   write(c);
 }
 
 void EnergyOutput::resume(RunContext& c) {
   // A checkpoint of a version without these entries had the fields' schedule, the same one.
-  c.clk.schedule[kNext] = c.clk.scheduled(kNext, "next_output_s");
-  c.clk.schedule[kLast] = c.clk.scheduled(kLast, "last_written_s");
+  c.clk.entry(kNext) = c.clk.scheduled(kNext, "next_output_s");
+  c.clk.entry(kLast) = c.clk.scheduled(kLast, "last_written_s");
   csv_.dropRowsAfter(c.clk.t);
 }
 
 void EnergyOutput::afterStep(RunContext& c) {
-  double& next = c.clk.schedule[kNext];
+  double& next = c.clk.entry(kNext);
   if (!cadence_.due(c.clk.t, next)) return;
   write(c);
   next = cadence_.after(next);

@@ -22,11 +22,11 @@ void FieldsOutput::write(RunContext& c) {
   const fluid::ParticleSet& ps = c.system.fluid().particles();
   fields_.write(c.clk.t, {ps.fluidCount(), ps.x.data(), ps.y.data(), ps.vx.data(), ps.vy.data(),
                           ps.rho.data(), ps.p.data(), ps.h.data(), ps.m.data(), ps.id.data()});
-  c.clk.schedule[kLast] = c.clk.t;
+  c.clk.entry(kLast) = c.clk.t;
 }
 
 void FieldsOutput::start(RunContext& c) {
-  c.clk.schedule[kNext] = cadence_.first(c.clk.t);
+  c.clk.entry(kNext) = cadence_.first(c.clk.t);
   write(c);
 }
 
@@ -39,7 +39,7 @@ double FieldsOutput::nextStop(const RunClock& clk) const {
 }
 
 void FieldsOutput::afterStep(RunContext& c) {
-  double& next = c.clk.schedule[kNext];
+  double& next = c.clk.entry(kNext);
   if (!cadence_.due(c.clk.t, next)) return;
   write(c);
   next = cadence_.after(next);

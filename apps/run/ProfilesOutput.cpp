@@ -23,7 +23,7 @@ void ProfilesOutput::start(RunContext& c) {
   std::size_t next = 0;  // times before the start (a ballistic start skips them) are dropped
   while (next < times_.size() && times_[next] < c.clk.t)
     ++next;
-  c.clk.schedule[kNext] = static_cast<double>(next);
+  c.clk.entry(kNext) = static_cast<double>(next);
   afterStep(c);
 }
 
@@ -33,7 +33,7 @@ double ProfilesOutput::nextStop(const RunClock& clk) const {
 }
 
 void ProfilesOutput::afterStep(RunContext& c) {
-  double& next = c.clk.schedule[kNext];
+  double& next = c.clk.entry(kNext);
   while (static_cast<std::size_t>(next) < times_.size() &&
          c.clk.t >= times_[static_cast<std::size_t>(next)] - 1e-12) {
     write(c.clk.t, c.system);

@@ -12,15 +12,15 @@ ReportOutput::ReportOutput(RunReport& report, double every_s, double end_s, doub
     : report_(report), cadence_{every_s, end_s}, wall_before_s_(wall_before_s) {}
 
 void ReportOutput::start(RunContext& c) {
-  c.clk.schedule[kNext] = cadence_.first(c.clk.t);
+  c.clk.entry(kNext) = cadence_.first(c.clk.t);
 }
 
 void ReportOutput::resume(RunContext& c) {
-  c.clk.schedule[kNext] = c.clk.scheduled(kNext, "next_output_s");  // older checkpoints
+  c.clk.entry(kNext) = c.clk.scheduled(kNext, "next_output_s");  // older checkpoints
 }
 
 void ReportOutput::afterStep(RunContext& c) {
-  double& next = c.clk.schedule[kNext];
+  double& next = c.clk.entry(kNext);
   if (!cadence_.due(c.clk.t, next)) return;
   next = cadence_.after(next);
   fill(c, c.wall_s);

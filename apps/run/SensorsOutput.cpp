@@ -56,12 +56,12 @@ SensorsOutput::SensorsOutput(const std::string& out_dir, bool resume, double eve
       every_s_(every_s) {}
 
 void SensorsOutput::start(RunContext& c) {
-  c.clk.schedule[kNext] = c.clk.t;
+  c.clk.entry(kNext) = c.clk.t;
   afterStep(c);
 }
 
 void SensorsOutput::resume(RunContext& c) {
-  c.clk.schedule[kNext] = c.clk.scheduled(kNext, "next_body_s");  // older checkpoints
+  c.clk.entry(kNext) = c.clk.scheduled(kNext, "next_body_s");  // older checkpoints
   csv_.dropRowsAfter(c.clk.t);
 }
 
