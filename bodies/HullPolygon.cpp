@@ -156,6 +156,26 @@ Vec2 HullPolygon::normalAt(double s) const {
   return normals_[locate(s).edge];
 }
 
+NormalIntegral HullPolygon::normalIntegral(double a, double b) const {
+  NormalIntegral out;
+  double s = a;
+  // each pass integrates from s to the end of the edge s lies on, or to b: at most size() + 1
+  // passes for a stretch of up to one perimeter
+  for (std::size_t pass = 0; s < b && pass <= vertices_.size() + 1; ++pass) {
+    const EdgeLocation loc = locate(s);
+    const double to_edge_end = (1.0 - loc.t) * lengths_[loc.edge];
+    const double len = std::min(b - s, to_edge_end);
+    const Vec2 start = vertices_[loc.edge] + loc.t * edgeVector(loc.edge);
+    const Vec2 mid = start + (0.5 * len / lengths_[loc.edge]) * edgeVector(loc.edge);
+    const Vec2& n = normals_[loc.edge];
+    out.normal = out.normal + len * n;
+    out.moment += len * cross(mid, n);
+    // a stretch that ends within round-off of a vertex steps onto the next edge
+    s = len < to_edge_end ? b : s + std::max(len, 1e-15 * perimeter_);
+  }
+  return out;
+}
+
 ClosestPoint HullPolygon::closestPoint(const Vec2& p) const {
   const std::size_t n = vertices_.size();
   ClosestPoint best;

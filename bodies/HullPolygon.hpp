@@ -45,6 +45,12 @@ struct EdgeLocation {
   double t = 0.0;        ///< parameter along edge i in [0, 1)
 };
 
+/// Integrals of the outward normal over a stretch of the boundary.
+struct NormalIntegral {
+  Vec2 normal;          ///< ∫ n ds [m]
+  double moment = 0.0;  ///< ∫ x × n ds, about the frame's origin [m²]
+};
+
 /// A closed simple polygon, vertices counter-clockwise in the body frame, whose origin is the
 /// body reference point G. Edge i runs from vertex i to vertex (i+1) mod n; its outward unit
 /// normal is its unit tangent rotated by −90°. The curvilinear abscissa s runs along the
@@ -91,6 +97,12 @@ class HullPolygon {
   /// Outward unit normal at abscissa s (wrapped): that of the edge locate(s) returns, so at a
   /// vertex the normal of the edge that starts there.
   Vec2 normalAt(double s) const;
+
+  /// ∫ n ds and ∫ x × n ds over the boundary from abscissa a to b (a ≤ b ≤ a + perimeter; both
+  /// may lie outside [0, perimeter), they are wrapped), edge by edge: exact for the polygon,
+  /// vertices included, where a stretch turns from one edge's normal to the next. The force of
+  /// a pressure p constant over the stretch is −p·normal, its moment −p·moment.
+  NormalIntegral normalIntegral(double a, double b) const;
 
   /// Nearest boundary point to p (body frame). Ties keep the lowest edge index. A vertex hit is
   /// reported as t = 0 on the edge that starts at that vertex. The sign of signed_distance is

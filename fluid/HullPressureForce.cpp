@@ -52,19 +52,24 @@ HullLoad hullPressureForce(const ParticleSet& ps, const bodies::HullPolygon& hul
         k + 1 < n_groups ? samples[start[k + 1]].s - s_k : samples[start[0]].s + perimeter - s_k;
   }
   const double cap = params.max_gap_m;
-  const bodies::Vec2 g_world = pose.origin();
   for (std::size_t k = 0; k < n_groups; ++k) {
-    const double gap_before = gap[(k + n_groups - 1) % n_groups];
-    const double ds_group = 0.5 * std::min(gap_before, cap) + 0.5 * std::min(gap[k], cap);
-    const double ds = ds_group / static_cast<double>(start[k + 1] - start[k]);
-    for (std::size_t j = start[k]; j < start[k + 1]; ++j) {
-      const WallSample& w = samples[j];
-      const bodies::Vec2 f = -w.p_wall * ds * w.normal;  // eq. (41)
-      load.fx += f.x;
-      load.fy += f.y;
-      load.mz += bodies::cross(w.point - g_world, f);  // eq. (42)
-      load.wetted_length += ds;
-    }
+    const double before = 0.5 * std::min(gap[(k + n_groups - 1) % n_groups], cap);
+    const double after = 0.5 * std::min(gap[k], cap);
+    // The group's pressure (the mean of its tied samples) over its stretch dS_k of the hull,
+    // eq. (41)-(42) with ∫ n ds and ∫ (x − G) × n ds taken along the hull: a stretch that
+    // rounds a vertex (a keel, a chine, a box corner) turns with the hull instead of taking the
+    // direction of the particle it was sampled from.
+    double p_sum = 0.0;
+    for (std::size_t j = start[k]; j < start[k + 1]; ++j)
+      p_sum += samples[j].p_wall;
+    const double p_k = p_sum / static_cast<double>(start[k + 1] - start[k]);
+    const double s_k = samples[start[k]].s;
+    const bodies::NormalIntegral stretch = hull.normalIntegral(s_k - before, s_k + after);
+    const bodies::Vec2 f = -p_k * pose.rotate(stretch.normal);
+    load.fx += f.x;
+    load.fy += f.y;
+    load.mz += -p_k * stretch.moment;  // the hull frame's origin is G
+    load.wetted_length += before + after;
   }
   return load;
 }

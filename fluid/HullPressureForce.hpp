@@ -20,7 +20,7 @@ namespace slamsph::fluid {
 /// Settings of the pressure-force integration.
 struct HullForceParams {
   double sampling_distance_m = 0.0;  ///< d: particles with signed distance in (0, d] [m]
-  double max_gap_m = 0.0;  ///< dry-gap limit: a side of dS_j is at most half of it (e.g. 2Δx) [m]
+  double max_gap_m = 0.0;  ///< dry-gap limit: a side of dS_k is at most half of it (e.g. 2Δx) [m]
   double gravity_mps2 = 9.81;          ///< g, gravity along −y (world) [m/s²]
   bool hydrostatic_correction = true;  ///< move each P_j to the wall with eq. (36)
 };
@@ -28,16 +28,22 @@ struct HullForceParams {
 /// Pressure load on the hull, per unit length, world frame.
 struct HullLoad : bodies::Wrench2 {
   std::size_t samples = 0;     ///< particles projected onto the hull
-  double wetted_length = 0.0;  ///< Σ dS_j [m]
+  double wetted_length = 0.0;  ///< Σ dS_k [m]
 };
 
 /// Force and moment about G of the fluid pressure, Oger et al. 2006 eqs. (41)-(42): the fluid
 /// rows of `candidates` with signed distance in (0, d] are projected onto the hull and sorted by
-/// abscissa around the closed perimeter; dS_j is half the abscissa gap to each neighbour
-/// (periodic), each half capped at max_gap/2 so that dry stretches carry no pressure;
-/// F = −Σ P_j n_j dS_j and M_z = Σ ((M_j − G) × (−P_j n_j dS_j))_z with P_j moved to the wall
-/// by eq. (36). Projections at the same abscissa share their element equally. `candidates`
-/// must hold every fluid row within d of the hull (nearHullCandidates). Throws
+/// abscissa around the closed perimeter; projections at the same abscissa form one group, whose
+/// pressure P_k is their mean (each P_j moved to the wall by eq. (36)). The stretch dS_k of a
+/// group reaches half the abscissa gap to each neighbouring group (periodic), each half capped at
+/// max_gap/2 so that dry stretches carry no pressure; F = −Σ P_k ∫_{dS_k} n ds and
+/// M_z = −Σ P_k ∫_{dS_k} (x − G) × n ds, the integrals taken along the hull
+/// (HullPolygon::normalIntegral). On a straight edge that is the paper's −P_k n dS_k; where a
+/// stretch rounds a vertex the normal turns with the hull, instead of taking the direction from
+/// the vertex to the particle, as a closest-point normal does (on a submerged 0.2 m box at
+/// Δx = 8 mm, the buoyancy from this estimate is 2.3 % high with the hull's normals, 2.8 % with
+/// the particles' directions).
+/// `candidates` must hold every fluid row within d of the hull (nearHullCandidates). Throws
 /// std::invalid_argument when d or max_gap is not positive and finite, or a candidate is not a
 /// fluid row.
 HullLoad hullPressureForce(const ParticleSet& ps, const bodies::HullPolygon& hull,

@@ -199,6 +199,40 @@ TEST(HullPolygon, ClosestPointAtVerticesAndEdges) {
   EXPECT_NEAR(on_vertex.normal.y, std::sqrt(0.5), 1e-15);
 }
 
+TEST(HullPolygon, NormalIntegralMatchesFineSamplingAndClosesToZero) {
+  const HullPolygon hull = lShape();  // convex and concave vertices
+  const double per = hull.perimeter();
+  // Whole boundary: ∮ n ds = 0 and ∮ x × n ds = 0 for any closed curve (divergence theorem on
+  // a constant and on the field (y, −x), whose divergence is 0).
+  const NormalIntegral all = hull.normalIntegral(0.3, 0.3 + per);
+  EXPECT_NEAR(all.normal.x, 0.0, 1e-12);
+  EXPECT_NEAR(all.normal.y, 0.0, 1e-12);
+  EXPECT_NEAR(all.moment, 0.0, 1e-12);
+  // Stretches across vertices and across the seam s = 0, against the midpoint rule with the
+  // normal of normalAt(): 2·10⁵ points; the only error is at the one or two cells that hold a
+  // vertex, ≤ 2 cell lengths of normal change.
+  for (const auto& [a, b] : {std::pair{1.5, 2.7}, std::pair{-0.4, 0.6}, std::pair{3.9, 5.2}}) {
+    const int n = 200000;
+    const double ds = (b - a) / n;
+    Vec2 normal;
+    double moment = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double s = a + (i + 0.5) * ds;
+      const Vec2 nn = hull.normalAt(s);
+      normal = normal + ds * nn;
+      moment += ds * cross(hull.pointAt(s), nn);
+    }
+    const NormalIntegral got = hull.normalIntegral(a, b);
+    EXPECT_NEAR(got.normal.x, normal.x, 4.0 * ds) << a << " " << b;
+    EXPECT_NEAR(got.normal.y, normal.y, 4.0 * ds) << a << " " << b;
+    EXPECT_NEAR(got.moment, moment, 4.0 * ds * 3.0) << a << " " << b;  // lever arm ≤ 3
+  }
+  // A stretch inside one edge is its normal times its length.
+  const NormalIntegral one = hull.normalIntegral(0.2, 0.7);
+  EXPECT_NEAR(one.normal.x, 0.0, 1e-15);
+  EXPECT_NEAR(one.normal.y, -0.5, 1e-15);
+}
+
 TEST(HullPolygon, ContainsMatchesUnionOfRectangles) {
   const HullPolygon l = lShape();
   // Grid offset so that no point lies on the boundary (which may be reported either way).

@@ -267,11 +267,12 @@ TEST(HullPressureForce, OneWettedSideCarriesPTimesItsLength) {
       [](double x, double y) { return y < -0.15 && std::abs(x) < 0.2; });
   for (const double max_gap : {2.0 * dx, dx}) {
     const HullLoad load = hullPressureForce(ps, b, pose, {3.0 * dx, max_gap, kG, false});
-    // Each end projection lies dx/2 from the corner but is credited max_gap/2 beyond it.
+    // Each end projection lies dx/2 from the corner but is credited max_gap/2 beyond it; the
+    // stretch rounds the corner, so what lies beyond it is on a side, whose normal is ±x: the
+    // vertical force is that of the bottom's length exactly, and the sides' pushes cancel.
     const double extra = max_gap - dx;
-    EXPECT_NEAR(load.fy, p0 * (len + extra), 1e-9 * p0 * len);        // round-off of the sums
-    EXPECT_LE(std::abs(load.fy - p0 * len), p0 * dx * (1.0 + 1e-9));  // ≤ one spacing
-    EXPECT_NEAR(load.fx, 0.0, 1e-9 * p0 * len);        // only the bottom (normal −y) is wet
+    EXPECT_NEAR(load.fy, p0 * len, 1e-9 * p0 * len);   // round-off of the sums
+    EXPECT_NEAR(load.fx, 0.0, 1e-9 * p0 * len);        // symmetric about x = 0
     EXPECT_NEAR(load.mz, 0.0, 1e-9 * p0 * len * len);  // symmetric about G
     EXPECT_NEAR(load.wetted_length, len + extra, 1e-12);
   }
