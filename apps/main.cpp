@@ -16,6 +16,7 @@
 #include "apps/case/CaseLoader.hpp"
 #include "apps/io/Version.hpp"
 #include "apps/run/CostEstimate.hpp"
+#include "apps/run/ResolutionAdvisor.hpp"
 #include "apps/run/RunFolder.hpp"
 #include "apps/run/Simulation.hpp"
 #include "apps/run/ThreadWaitPolicy.hpp"
@@ -185,8 +186,8 @@ int threadsFor(const CommandLine& cl, const slamsph::app::CaseConfig& cfg) {
 
 /// Prints what the case will cost (before anything is allocated), refuses it when it needs
 /// more memory than allowed, then measures the step rate on this machine and prints the wall
-/// time again with it.
-void printCost(const CommandLine& cl, const slamsph::app::CaseConfig& cfg) {
+/// time again with it; returns the estimate with the measured rate.
+slamsph::app::CostEstimate printCost(const CommandLine& cl, const slamsph::app::CaseConfig& cfg) {
   namespace app = slamsph::app;
   const app::CostEstimate estimate = app::estimateCost(cfg, threadsFor(cl, cfg));
   const double limit = app::memoryLimitBytes(cfg);
@@ -196,12 +197,22 @@ void printCost(const CommandLine& cl, const slamsph::app::CaseConfig& cfg) {
   const app::CostEstimate measured =
       app::withMeasuredRate(estimate, app::measureRate(cfg, estimate.threads));
   std::fputs(app::describeWall(measured).c_str(), stdout);
+  return measured;
+}
+
+/// Prints the resolution advice of each body that enters the water (warnings to stderr).
+void printAdvice(const slamsph::app::CaseConfig& cfg, const slamsph::app::CostEstimate& cost) {
+  namespace app = slamsph::app;
+  const app::AdviceText text = app::describeAdvice(cfg, app::adviseResolution(cfg, cost));
+  std::printf("\n%s", text.lines.c_str());
+  std::fflush(stdout);
+  std::fputs(text.warnings.c_str(), stderr);
 }
 
 int check(const CommandLine& cl) {
   const auto cfg = slamsph::app::loadCase(cl.case_path, cl.overrides);
   std::fputs(slamsph::app::resolvedCaseToml(cfg).c_str(), stdout);
-  printCost(cl, cfg);
+  printAdvice(cfg, printCost(cl, cfg));
   slamsph::app::Simulation sim(cfg);
   const double dt = sim.firstTimeStep();
   std::printf("\n# check: %zu fluid particles, %zu ghosts\n", sim.fluid().particles().fluidCount(),

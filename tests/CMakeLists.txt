@@ -16,6 +16,7 @@ set(test_submerged_body_links slamsph_run)
 set(test_thread_wait_policy_links slamsph_run)
 set(test_user_mistakes_links slamsph_io)
 set(test_dambreak_front_links slamsph_scene)
+set(test_deadrise_range_links slamsph_run)
 set(test_wedge_drops_links slamsph_run)
 set(test_wedge_similarity_links slamsph_run)
 set(test_zhao_imposed_links slamsph_run)
@@ -41,6 +42,7 @@ set(test_neighbour_list_links slamsph_fluid)
 set(test_pair_rates_links slamsph_fluid)
 set(test_pressure_sensor_links slamsph_fluid)
 set(test_progress_links slamsph_run)
+set(test_resolution_advisor_links slamsph_run)
 set(test_rk3_order_links slamsph_fluid)
 set(test_run_report_links slamsph_io)
 set(test_time_step_links slamsph_fluid)
@@ -89,6 +91,11 @@ set_tests_properties(validation_report PROPERTIES LABELS unit TIMEOUT 300)
 # check) against the similarity law, a finite difference and the RK4 drop model.
 add_test(NAME wagner_tools COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/test_wagner.py)
 set_tests_properties(wagner_tools PROPERTIES LABELS unit TIMEOUT 120)
+
+# The accuracy map's fit and Wagner scales (tools/test_accuracy_map.py) on constructed data.
+add_test(NAME accuracy_map_tool COMMAND /usr/bin/python3
+         ${CMAKE_SOURCE_DIR}/tools/test_accuracy_map.py)
+set_tests_properties(accuracy_map_tool PROPERTIES LABELS unit TIMEOUT 120)
 
 # The sources are clang-formatted, and clang-tidy finds nothing in the library sources
 # (.clang-tidy); both need the packaged clang tools (scripts/install-deps).

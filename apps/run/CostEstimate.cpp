@@ -12,12 +12,10 @@
 #include <limits>
 #include <numbers>
 
-#include "apps/case/BodyGeometry.hpp"
 #include "apps/case/CaseError.hpp"
+#include "apps/run/EntryKinematics.hpp"
 #include "apps/run/Simulation.hpp"
-#include "bodies/Pose2.hpp"
 #include "coupling/CoupledSystem.hpp"
-#include "coupling/ImposedMotion.hpp"
 #include "fluid/GradedLayout.hpp"
 #include "fluid/Rk3Ssp.hpp"
 
@@ -87,52 +85,6 @@ double polarCount(const CaseConfig& cfg) {
   return n;
 }
 
-/// Height of the free surface at t = 0 [m].
-double surfaceHeight(const CaseConfig& cfg) {
-  if (cfg.fluid.layout != LayoutKind::Blocks) return 0.0;
-  double surface = -std::numeric_limits<double>::infinity();
-  for (const FluidBlockConfig& block : cfg.fluid.blocks)
-    surface = std::max(surface, block.y_max_m);
-  return surface;
-}
-
-double gravityOf(const CaseConfig& cfg) {
-  return cfg.physics.gravity ? cfg.physics.gravity_ms2 : 0.0;
-}
-
-/// Lowest point of a body's hull at t = 0 [m].
-double lowestPoint(const BodyConfig& body) {
-  const bodies::Pose2 pose{body.x_m, body.y_m, body.heel_deg * kDeg};
-  double lowest = std::numeric_limits<double>::infinity();
-  const bodies::HullPolygon hull = hullInShapeFrame(body);
-  for (const bodies::Vec2& v : hull.vertices())
-    lowest = std::min(lowest, pose.toWorld(v).y);
-  return lowest;
-}
-
-/// The largest speed of a body up to the end time [m/s].
-double bodySpeed(const BodyConfig& body, const CaseConfig& cfg) {
-  if (body.mode == BodyMode::Fixed) return 0.0;
-  double v = std::hypot(body.vx_ms, body.vy_ms);
-  if (body.mode == BodyMode::Imposed && !body.velocity_csv.empty()) {
-    coupling::VelocityCsvOptions opt;
-    opt.vertical_sign = body.velocity_csv_down_positive
-                            ? coupling::VerticalVelocitySign::DownPositive
-                            : coupling::VerticalVelocitySign::UpPositive;
-    const auto motion = coupling::ImposedMotion::fromCsv(body.velocity_csv, opt);
-    v = 0.0;
-    for (const auto& s : motion.samples())
-      if (s.t <= cfg.time.end_s) v = std::max(v, std::hypot(s.velocity.vx, s.velocity.vy));
-    const auto end = motion.velocityAt(cfg.time.end_s);
-    v = std::max(v, std::hypot(end.vx, end.vy));
-  }
-  if (body.mode == BodyMode::Free) {
-    const double drop = std::max(0.0, lowestPoint(body) - surfaceHeight(cfg));
-    v = std::sqrt(v * v + 2.0 * gravityOf(cfg) * drop);
-  }
-  return v;
-}
-
 /// Simulated time the ballistic start skips (a free fall onto the surface; see
 /// coupling::CoupledSystem::ballisticDuration) [s].
 double skippedTime(const CaseConfig& cfg) {
@@ -165,7 +117,9 @@ std::string gigabytes(double bytes) {
   return text;
 }
 
-std::string duration(double s) {
+}  // namespace
+
+std::string describeDuration(double s) {
   char text[48];
   if (s < 120.0)
     std::snprintf(text, sizeof text, "%.3g s", s);
@@ -177,8 +131,6 @@ std::string duration(double s) {
     std::snprintf(text, sizeof text, "%.3g days", s / 86400.0);
   return text;
 }
-
-}  // namespace
 
 double estimatedParticleCount(const CaseConfig& cfg) {
   switch (cfg.fluid.layout) {
@@ -259,7 +211,7 @@ void refuseIfTooLarge(const CaseConfig& cfg, const CostEstimate& e) {
                    "the case needs about " + gigabytes(e.memory_bytes) + " of memory (" +
                        particles + " fluid particles at h0 = " + h0 + " m), more than the " +
                        gigabytes(limit) + " allowed (" + allowed + "); it would take about " +
-                       steps + " steps, " + duration(e.wall_s) + " on " +
+                       steps + " steps, " + describeDuration(e.wall_s) + " on " +
                        std::to_string(e.threads) +
                        " thread(s). Raise fluid.h0_m, or run.max_memory_gb if the machine has "
                        "the memory"});
@@ -327,7 +279,7 @@ std::string describeWall(const CostEstimate& e) {
   char text[256];
   std::snprintf(text, sizeof text,
                 "# estimate: wall time about %s on %d thread(s) at %.3g particle-steps/s (%s)\n",
-                duration(e.wall_s).c_str(), e.threads, e.rate,
+                describeDuration(e.wall_s).c_str(), e.threads, e.rate,
                 e.rate_measured ? "measured on this machine, on the case coarsened"
                                 : "the rate of the project's 2-core machine");
   return text;

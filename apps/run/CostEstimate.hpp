@@ -78,6 +78,8 @@ CostEstimate withMeasuredRate(CostEstimate estimate, const MeasuredRate& measure
 
 /// The `# estimate:` lines of particles, memory (against the limit) and steps.
 std::string describeCost(const CostEstimate& estimate, double memory_limit_bytes);
+/// A duration in the unit that suits it: "42 s", "3.5 min", "2.1 h", "3 days".
+std::string describeDuration(double s);
 /// The `# estimate:` line of the wall time, with the rate it is for and where that comes from.
 std::string describeWall(const CostEstimate& estimate);
 

@@ -1,0 +1,39 @@
+/// @file AccuracyMap.cpp
+#include "apps/run/AccuracyMap.hpp"
+
+#include <cmath>
+
+namespace slamsph::app {
+
+double ErrorModel::at(const MapPoint& x) const {
+  const double lm = std::log(x.mach);
+  const double lr =
+      std::log(resolution == Resolution::Penetration ? x.penetration_over_h0 : x.jet_root_over_h0);
+  return std::exp(k0 + k_mach * lm + k_res * lr + k_cross * lm * lr);
+}
+
+ExpectedErrors AccuracyMap::expected(const MapPoint& x) const {
+  ExpectedErrors e;
+  e.force = force.at(x);
+  e.ghost = ghost.at(x);
+  e.peak = peak.at(x);
+  e.extrapolated = !mach_range.contains(x.mach) ||
+                   !penetration_over_h0_range.contains(x.penetration_over_h0) ||
+                   !jet_root_over_h0_range.contains(x.jet_root_over_h0);
+  return e;
+}
+
+AccuracyMap measuredAccuracyMap() {
+  // docs/validation/deadrise/error_model.json (tools/accuracy_map.py prints these lines);
+  // test_resolution_advisor checks that they are its figures.
+  AccuracyMap map;
+  map.force = {Resolution::Penetration, -4.15706, -1.908131, 0.5728014, 0.6962826, 0.2775189};
+  map.ghost = {Resolution::Penetration, -4.132934, -1.714943, 0.9331771, 0.7578107, 0.2983296};
+  map.peak = {Resolution::JetRoot, -5.752925, -1.137011, -5.565018, -1.892132, 1.869598};
+  map.mach_range = {0.03597754, 0.3424177};
+  map.penetration_over_h0_range = {6.589286, 18.45};
+  map.jet_root_over_h0_range = {0.2904672, 3.870347};
+  return map;
+}
+
+}  // namespace slamsph::app
