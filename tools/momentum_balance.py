@@ -2,7 +2,7 @@
 """Momentum balance of a constant-velocity entry: the fluid's vertical momentum against the
 impulse of each load estimate and of the similarity force.
 
-    python3 tools/momentum_balance.py RUN_DIR --cv 212.78 [--V 6.15]
+    python3 tools/momentum_balance.py RUN_DIR --cv 212.78 [--V 6.15] [--basin BASIN_DIR]
 
 The fluid starts at rest (t = 0 at contact), so its vertical momentum at the last snapshot of
 fields.h5, Σ m v_y, is minus the impulse the hull gave it (gravity is balanced by the basin at
@@ -10,7 +10,9 @@ rest; the wave reflected by the basin has not come back). The ghost-exchange est
 exchange by construction (the momentum terms of the pair loop between the fluid and the hull's
 ghosts), the pressure estimate is an integral of sampled pressures: the balance says which of
 the two the simulated flow agrees with, and how far that flow is from the similarity force
-Cv ρ V^3 t (impulse Cv ρ V^3 t^2 / 2). Exit status 2 on a missing file.
+Cv ρ V^3 t (impulse Cv ρ V^3 t^2 / 2). --basin names a run of the same scene with the body out
+of the water (e.g. --set body.wedge.y_m=1 --set body.wedge.vy_ms=0): its fluid momentum, the
+basin's own drift, is taken off first. Exit status 2 on a missing file.
 """
 
 import argparse
@@ -22,24 +24,40 @@ import h5py
 import numpy as np
 
 
+def fluid_momentum(run):
+    """(t, downward vertical momentum of the fluid) at the last snapshot of run/fields.h5."""
+    with h5py.File(run / "fields.h5", "r") as f:
+        snap = f[sorted(f.keys())[-1]]
+        return float(snap.attrs["time_s"]), -float(np.sum(snap["mass"][:] * snap["vy"][:]))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("run", type=Path)
     ap.add_argument("--cv", type=float, required=True)
     ap.add_argument("--V", type=float, default=6.15)
+    ap.add_argument("--basin", type=Path)
     args = ap.parse_args()
-    for name in ("fields.h5", "bodies.csv"):
-        if not (args.run / name).is_file():
-            print(f"momentum_balance: {args.run / name}: missing", file=sys.stderr)
+    need = [args.run / "fields.h5", args.run / "bodies.csv"]
+    if args.basin:
+        need.append(args.basin / "fields.h5")
+    for path in need:
+        if not path.is_file():
+            print(f"momentum_balance: {path}: missing", file=sys.stderr)
             sys.exit(2)
-    with h5py.File(args.run / "fields.h5", "r") as f:
-        snap = f[sorted(f.keys())[-1]]
-        t_end = float(snap.attrs["time_s"])
-        momentum = -float(np.sum(snap["mass"][:] * snap["vy"][:]))
+    t_end, momentum = fluid_momentum(args.run)
+    if args.basin:
+        t_basin, drift = fluid_momentum(args.basin)
+        if abs(t_basin - t_end) > 1e-9:
+            print(f"momentum_balance: {args.basin}: last snapshot at {t_basin} s, not {t_end} s",
+                  file=sys.stderr)
+            sys.exit(2)
+        print(f"basin drift {drift:.2f} N s/m taken off")
+        momentum -= drift
     with (args.run / "bodies.csv").open() as f:
         rows = [r for r in csv.DictReader(f) if float(r["t"]) <= t_end + 1e-12]
     t = np.array([float(r["t"]) for r in rows])
-    out = {"fluid momentum (downward)": momentum,
+    out = {"fluid momentum (downward), from the hull": momentum,
            "impulse, pressure estimate": float(np.trapz([float(r["Fy"]) for r in rows], t)),
            "impulse, ghost estimate": float(np.trapz([float(r["Fy_ghost"]) for r in rows], t)),
            "impulse, similarity": args.cv * 1000.0 * args.V**3 * t[-1] ** 2 / 2.0}
