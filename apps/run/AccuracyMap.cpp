@@ -1,6 +1,7 @@
 /// @file AccuracyMap.cpp
 #include "apps/run/AccuracyMap.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slamsph::app {
@@ -14,12 +15,20 @@ double ErrorModel::at(const MapPoint& x) const {
 
 ExpectedErrors AccuracyMap::expected(const MapPoint& x) const {
   ExpectedErrors e;
-  e.force = force.at(x);
-  e.ghost = ghost.at(x);
-  e.peak = peak.at(x);
   e.extrapolated = !mach_range.contains(x.mach) ||
                    !penetration_over_h0_range.contains(x.penetration_over_h0) ||
                    !jet_root_over_h0_range.contains(x.jet_root_over_h0);
+  // Outside the runs: the force models, power laws whose exponents the map pins down (residual
+  // ×1.3), are extrapolated; the peak model, which scatters by ×6.5 and whose exponent in δ/h0 is
+  // steep, is held at the edge of its range, so a finer h0 than any run is expected to do no
+  // better for the peak than the best of them.
+  const auto clamp = [](double v, const MeasureRange& r) { return std::clamp(v, r.min, r.max); };
+  const MapPoint inside{clamp(x.mach, mach_range),
+                        clamp(x.penetration_over_h0, penetration_over_h0_range),
+                        clamp(x.jet_root_over_h0, jet_root_over_h0_range)};
+  e.force = force.at(x);
+  e.ghost = ghost.at(x);
+  e.peak = peak.at(inside);
   return e;
 }
 

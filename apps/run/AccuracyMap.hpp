@@ -69,7 +69,9 @@ struct AccuracyMap {
   MeasureRange penetration_over_h0_range;  ///< V·t/h0 of the runs
   MeasureRange jet_root_over_h0_range;     ///< δ/h0 of the runs
 
-  /// The errors expected at `x`.
+  /// The errors expected at `x`. Outside the measured range (`extrapolated` set) the force
+  /// models are extrapolated and the peak model is held at the range's edge (each measure
+  /// clamped to its range).
   ExpectedErrors expected(const MapPoint& x) const;
 };
 

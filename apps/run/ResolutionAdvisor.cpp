@@ -95,7 +95,9 @@ std::string describeExpected(const char* what, const ExpectedErrors& e, const Ac
       "guide)%s\n",
       what, 100.0 * e.force, 100.0 * e.ghost, std::exp(map.force.rms_log), 100.0 * e.peak,
       std::exp(map.peak.rms_log),
-      e.extrapolated ? "; outside the measured range: extrapolated" : "");
+      e.extrapolated ? "; outside the measured range: force extrapolated, peak held at the "
+                       "range's edge"
+                     : "");
 }
 
 }  // namespace

@@ -166,6 +166,20 @@ TEST(AccuracyMap, ForceErrorFallsWithFinerH0InsideTheMap) {
   }
 }
 
+TEST(AccuracyMap, OutsideTheRangeThePeakIsHeldAtTheEdge) {
+  const AccuracyMap map = measuredAccuracyMap();
+  const MapPoint edge{map.mach_range.min, map.penetration_over_h0_range.max,
+                      map.jet_root_over_h0_range.max};
+  const MapPoint beyond{0.5 * edge.mach, 4.0 * edge.penetration_over_h0,
+                        4.0 * edge.jet_root_over_h0};
+  EXPECT_FALSE(map.expected(edge).extrapolated);
+  EXPECT_TRUE(map.expected(beyond).extrapolated);
+  // the peak no better than at the edge (the same figure, exactly); the force extrapolated,
+  // lower with the finer resolution
+  EXPECT_EQ(map.expected(beyond).peak, map.expected(edge).peak);
+  EXPECT_LT(map.expected(beyond).force, map.expected(edge).force);
+}
+
 TEST(ResolutionAdvisor, ProposalIsTheCheapestCandidateWithinTheBounds) {
   // 10° at h0 = 5.6 mm: under-resolved by the map (jet root δ ≈ 1.6 mm at 6 ms)
   const CaseConfig cfg =
