@@ -3,12 +3,13 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "bodies/Angle.hpp"
 #include "bodies/HullShapes.hpp"
 
 namespace slamsph::app {
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+using bodies::kDeg;
 }
 
 bodies::HullPolygon hullInShapeFrame(const BodyConfig& b) {

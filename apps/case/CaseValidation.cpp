@@ -16,6 +16,7 @@
 
 #include "apps/case/BodyGeometry.hpp"
 #include "apps/case/CaseWriter.hpp"
+#include "bodies/Angle.hpp"
 #include "bodies/HullPolygon.hpp"
 #include "bodies/Pose2.hpp"
 #include "bodies/Vec2.hpp"
@@ -27,7 +28,7 @@ namespace {
 
 using bodies::Vec2;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using bodies::kDeg;
 
 /// `value` with 6 significant digits, for messages (`0.294338`, `1`).
 std::string shortNumber(double value) {

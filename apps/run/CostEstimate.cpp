@@ -15,6 +15,7 @@
 #include "apps/case/CaseError.hpp"
 #include "apps/run/EntryKinematics.hpp"
 #include "apps/run/Simulation.hpp"
+#include "bodies/Angle.hpp"
 #include "coupling/CoupledSystem.hpp"
 #include "fluid/GradedLayout.hpp"
 #include "fluid/Rk3Ssp.hpp"
@@ -22,7 +23,7 @@
 namespace slamsph::app {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using bodies::kDeg;
 /// Beyond this many rings a layout is counted from its area instead of ring by ring.
 constexpr double kMaxListedRings = 2.0e6;
 /// Particles of the coarsened scene on which measureRate() times the steps.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "apps/case/BodyGeometry.hpp"
+#include "bodies/Angle.hpp"
 #include "bodies/Pose2.hpp"
 #include "coupling/CoupledSystem.hpp"
 #include "coupling/ImposedMotion.hpp"
@@ -15,7 +16,7 @@
 namespace slamsph::app {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using bodies::kDeg;
 
 /// The hull's vertices in the world frame at t = 0.
 std::vector<bodies::Vec2> worldVertices(const BodyConfig& body) {
@@ -98,9 +99,8 @@ KeelGeometry keelGeometry(const BodyConfig& body) {
     x_min = std::min(x_min, v[i].x);
     x_max = std::max(x_max, v[i].x);
   }
-  const auto rise = [&](const bodies::Vec2& p) {
-    const double dx = std::abs(p.x - v[k].x);
-    return std::atan2(p.y - v[k].y, std::max(dx, 1e-300));
+  const auto rise = [&](const bodies::Vec2& p) {  // a vertical face: atan2(dy, 0) = π/2
+    return std::atan2(p.y - v[k].y, std::abs(p.x - v[k].x));
   };
   KeelGeometry keel;
   keel.deadrise_rad = std::min(rise(v[(k + 1) % n]), rise(v[(k + n - 1) % n]));

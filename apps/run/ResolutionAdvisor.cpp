@@ -7,12 +7,13 @@
 #include <numbers>
 
 #include "apps/run/EntryKinematics.hpp"
+#include "bodies/Angle.hpp"
 #include "bodies/WagnerWedge.hpp"
 
 namespace slamsph::app {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using bodies::kDeg;
 /// Below this deadrise the impact is acoustic (a flat bottom) and Wagner's wedge theory, on
 /// which the scales rest, does not apply.
 constexpr double kMinDeadriseDeg = 3.0;

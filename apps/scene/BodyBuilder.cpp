@@ -1,6 +1,7 @@
 #include "apps/scene/BodyBuilder.hpp"
 
 #include "apps/case/BodyGeometry.hpp"
+#include "bodies/Angle.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -9,7 +10,7 @@
 namespace slamsph::app {
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+using bodies::kDeg;
 }
 
 coupling::CoupledBody buildBody(const BodyConfig& b, double gravity_ms2) {
