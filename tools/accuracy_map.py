@@ -29,7 +29,6 @@ import csv
 import json
 import math
 import sys
-import tomllib
 from pathlib import Path
 
 import matplotlib
@@ -37,6 +36,9 @@ import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import run_outputs  # noqa: E402
 
 EXIT_USAGE = 2
 TOOLS = Path(__file__).resolve().parent
@@ -124,7 +126,10 @@ def map_rows(study_dir):
         push = math.nan
         if not folders or not (folders[0] / "case.toml").is_file():
             fail(f"{study_dir / 'runs'}: no run folder with a case.toml for row {r['index']}")
-        case = tomllib.loads((folders[0] / "case.toml").read_text())
+        try:
+            case = run_outputs.read_case(folders[0])
+        except run_outputs.InputError as err:
+            fail(str(err))
         half_breadth = float(case["body"][0]["hull"]["half_breadth_m"])
         if (folders[0] / "run.json").is_file():
             push = json.loads((folders[0] / "run.json").read_text()).get("wall_push_outs", math.nan)

@@ -20,15 +20,19 @@ import csv
 import sys
 from pathlib import Path
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import plot_fields  # noqa: E402
 
 
 def fluid_momentum(run):
-    """(t, downward vertical momentum of the fluid) at the last snapshot of run/fields.h5."""
-    with h5py.File(run / "fields.h5", "r") as f:
-        snap = f[sorted(f.keys())[-1]]
-        return float(snap.attrs["time_s"]), -float(np.sum(snap["mass"][:] * snap["vy"][:]))
+    """(t, downward vertical momentum of the fluid) at the last complete snapshot of
+    run/fields.h5."""
+    path = plot_fields.fields_path(run)
+    snap = plot_fields.read_snapshot(path, plot_fields.read_snapshot_list(path)[-1][0],
+                                     ("mass", "vy"))
+    return snap["time_s"], -float(np.sum(snap["mass"] * snap["vy"]))
 
 
 def main():
@@ -38,16 +42,16 @@ def main():
     ap.add_argument("--V", type=float, default=6.15)
     ap.add_argument("--basin", type=Path)
     args = ap.parse_args()
-    need = [args.run / "fields.h5", args.run / "bodies.csv"]
+    if not (args.run / "bodies.csv").is_file():
+        print(f"momentum_balance: {args.run / 'bodies.csv'}: missing", file=sys.stderr)
+        sys.exit(2)
+    try:
+        t_end, momentum = fluid_momentum(args.run)
+        t_basin, drift = fluid_momentum(args.basin) if args.basin else (t_end, 0.0)
+    except plot_fields.FieldsFileError as err:
+        print(f"momentum_balance: {err}", file=sys.stderr)
+        sys.exit(2)
     if args.basin:
-        need.append(args.basin / "fields.h5")
-    for path in need:
-        if not path.is_file():
-            print(f"momentum_balance: {path}: missing", file=sys.stderr)
-            sys.exit(2)
-    t_end, momentum = fluid_momentum(args.run)
-    if args.basin:
-        t_basin, drift = fluid_momentum(args.basin)
         if abs(t_basin - t_end) > 1e-9:
             print(f"momentum_balance: {args.basin}: last snapshot at {t_basin} s, not {t_end} s",
                   file=sys.stderr)

@@ -19,11 +19,11 @@ import math
 import sys
 from pathlib import Path
 
-import h5py
 import numpy as np
 
 TOOLS = Path(__file__).resolve().parent
 sys.path.insert(0, str(TOOLS))
+import plot_fields  # noqa: E402
 import wagner  # noqa: E402
 
 
@@ -35,14 +35,14 @@ def main():
     ap.add_argument("--stations", type=float, nargs="+", default=[0.3, 0.5, 0.7, 0.9])
     ap.add_argument("--bins", type=int, default=8)
     args = ap.parse_args()
-    path = args.run / "fields.h5"
-    if not path.is_file():
-        print(f"wall_layer: {path}: no fields.h5", file=sys.stderr)
+    try:
+        path = plot_fields.fields_path(args.run)
+        snap = plot_fields.read_snapshot(path, plot_fields.read_snapshot_list(path)[-1][0],
+                                         ("x", "y", "p", "h"))
+    except plot_fields.FieldsFileError as err:
+        print(f"wall_layer: {err}", file=sys.stderr)
         sys.exit(2)
-    with h5py.File(path, "r") as f:
-        snap = f[sorted(f.keys())[-1]]
-        t = float(snap.attrs["time_s"])
-        x, y, p, h = (snap[k][:] for k in ("x", "y", "p", "h"))
+    t, x, y, p, h = snap["time_s"], snap["x"], snap["y"], snap["p"], snap["h"]
     beta = math.radians(args.deadrise)
     keel = -args.V * t
     c = 0.5 * math.pi * args.V * t / math.tan(beta)
