@@ -16,8 +16,7 @@
 #include "apps/case/CaseLoader.hpp"
 #include "apps/run/AccuracyMap.hpp"
 #include "apps/run/ResolutionAdvisor.hpp"
-#include "apps/run/Simulation.hpp"
-#include "fluid/Rk3Ssp.hpp"
+#include "tests/support/LoadHistory.hpp"
 
 using namespace slamsph;
 
@@ -34,33 +33,6 @@ struct DeadriseCase {
 
 void PrintTo(const DeadriseCase& c, std::ostream* os) {
   *os << c.deadrise_deg << "deg";
-}
-
-/// F(t) of both estimates every 0.1 ms over 3–6 ms after contact.
-struct ForceHistory {
-  std::vector<double> t, pressure, ghost;
-};
-
-ForceHistory run(const app::CaseConfig& cfg) {
-  app::Simulation sim(cfg);
-  auto& sys = sim.system();
-  ForceHistory h;
-  double t = 0.0;
-  double next = 0.0001;
-  while (t < cfg.time.end_s - 1e-12) {
-    sys.beginStep();
-    const double dt = std::min(sys.fluid().stableTimeStep(), next - t);
-    fluid::rk3Step(sys, t, dt);
-    t += dt;
-    sys.pushMotion(t);
-    if (t < next - 1e-12) continue;
-    next += 0.0001;
-    if (t < 0.003 - 1e-9) continue;
-    h.t.push_back(t);
-    h.pressure.push_back(sys.pressureLoad(0).fy);
-    h.ghost.push_back(sys.fluid().ghostExchangeWrench(0).fy);
-  }
-  return h;
 }
 
 /// Error of the mean force against the similarity force over the samples (the Cv error).
@@ -95,7 +67,8 @@ TEST_P(DeadriseRange, ForceAgainstSimilarityAndTheAdvisorsPrediction) {
       app::loadCase(std::string(SLAMSPH_SOURCE_DIR) + "/cases/wedge30_constant_velocity.toml",
                     {beta, c0, "fluid.h0_m=0.0048", "fluid.refined_radius_m=0.45",
                      "time.end_s=0.006", "body.wedge.hull.half_breadth_m=0.5"});
-  const ForceHistory h = run(cfg);
+  // F(t) of both estimates every 0.1 ms over 3–6 ms after contact
+  const testing_support::LoadHistory h = testing_support::sampleLoads(cfg, 0.0001, 0.003);
   ASSERT_GE(h.t.size(), 25u);
   const double v = 6.15;
   std::vector<double> ref;

@@ -6,8 +6,7 @@
 #include <cmath>
 
 #include "apps/case/CaseLoader.hpp"
-#include "apps/run/Simulation.hpp"
-#include "fluid/Rk3Ssp.hpp"
+#include "tests/support/LoadHistory.hpp"
 
 using namespace slamsph;
 
@@ -15,29 +14,17 @@ TEST(WedgeSimilarity, ForceCoefficientAtCiResolution) {
   const std::string root = SLAMSPH_SOURCE_DIR;
   auto cfg = app::loadCase(root + "/cases/wedge30_constant_velocity.toml",
                            {"time.end_s=0.008", "fluid.h0_m=0.004"});
-  app::Simulation sim(cfg);
-  auto& sys = sim.system();
   const double V = 6.15, rho = cfg.fluid.rho0_kgm3;
-  double t = 0.0, next = 0.0005;
   // Least-squares slope of F(t) through the origin over 3-8 ms (after the start-up transient).
+  const testing_support::LoadHistory h = testing_support::sampleLoads(cfg, 0.0005, 0.003);
   double sft = 0.0, sgt = 0.0, stt = 0.0;
-  while (t < cfg.time.end_s - 1e-12) {
-    sys.beginStep();
-    const double dt = std::min(sys.fluid().stableTimeStep(), next - t);
-    fluid::rk3Step(sys, t, dt);
-    t += dt;
-    sys.pushMotion(t);
-    if (t >= next - 1e-12) {
-      next += 0.0005;
-      if (t < 0.003 - 1e-9) continue;
-      const double f = sys.pressureLoad(0).fy;
-      const double g = sys.fluid().ghostExchangeWrench(0).fy;
-      sft += f * t;
-      sgt += g * t;
-      stt += t * t;
-      std::printf("t = %.4f s  C(pressure) = %.2f  C(ghost) = %.2f\n", t, f / (rho * V * V * V * t),
-                  g / (rho * V * V * V * t));
-    }
+  for (std::size_t k = 0; k < h.t.size(); ++k) {
+    const double t = h.t[k];
+    sft += h.pressure[k] * t;
+    sgt += h.ghost[k] * t;
+    stt += t * t;
+    std::printf("t = %.4f s  C(pressure) = %.2f  C(ghost) = %.2f\n", t,
+                h.pressure[k] / (rho * V * V * V * t), h.ghost[k] / (rho * V * V * V * t));
   }
   const double c_pressure = sft / stt / (rho * V * V * V);
   const double c_ghost = sgt / stt / (rho * V * V * V);

@@ -79,6 +79,7 @@ TEST(EntryKinematics, KeelOfAHeeledWedgeLosesTheHeelOnOneSide) {
   CaseConfig cfg = loadCase(sourcePath("cases/wedge30_constant_velocity.toml"), {});
   BodyConfig& body = cfg.bodies.at(0);
   KeelGeometry keel = keelGeometry(body);
+  // 1e-12: the hull's vertices are built from these angles, so only round-off separates them
   EXPECT_NEAR(keel.deadrise_rad, 30.0 * kDeg, 1e-12);
   EXPECT_NEAR(keel.half_breadth_m, 0.25, 1e-12);
   body.heel_deg = 10.0;
@@ -96,9 +97,10 @@ TEST(EntryKinematics, ContactTimeIsTheFreeFallToTheSurface) {
   const double v0 = body.vy_ms;
   const auto t = contactTime(body, cfg);
   ASSERT_TRUE(t.has_value());
-  // the keel's height after t in free fall is the surface's (to round-off)
+  // the keel's height after t in free fall is the surface's (1e-12 m: round-off of the root)
   EXPECT_NEAR(gap + v0 * *t - 0.5 * g * *t * *t, 0.0, 1e-12);
-  // and the speed there is the impact speed bodySpeed() gives
+  // and the speed there is the impact speed bodySpeed() gives (1e-9 m/s: round-off of the two
+  // closed forms, √(v0² + 2 g gap) against v0 − g t)
   EXPECT_NEAR(std::abs(v0 - g * *t), bodySpeed(body, cfg), 1e-9);
 }
 
@@ -108,6 +110,7 @@ TEST(ResolutionAdvisor, ScalesOfTheZhaoImposedCaseAtItsEnd) {
   ASSERT_TRUE(s.has_value());
   const bodies::WagnerWedge w{30.0 * kDeg, s->speed_ms};
   const double to_end = cfg.time.end_s - s->contact_s;
+  // 1e-12: the same closed forms evaluated twice
   EXPECT_NEAR(s->duration_s, std::min(to_end, w.knuckleWettingTime(0.25)), 1e-12);
   EXPECT_NEAR(s->mapPoint().mach, w.contactLineSpeed() / cfg.fluid.c0_ms, 1e-12);
   EXPECT_NEAR(s->mapPoint().jet_root_over_h0, w.jetRootThickness(s->duration_s) / cfg.fluid.h0_m,
