@@ -52,7 +52,7 @@ struct CouplingParams {
   fluid::HullForceParams force;  ///< pressure integration (41)-(42)
 };
 
-/// Fluid + bodies as one Runge-Kutta system (see fluid/Rk3Ssp.hpp).
+/// Fluid + bodies as one System of the time integrators (fluid/TimeIntegrator.hpp).
 class CoupledSystem {
  public:
   /// Couples `fluid` (whose hull walls 0..n−1 are the bodies, in order) with `bodies`.
@@ -67,6 +67,10 @@ class CoupledSystem {
   void evaluateRates(double t);
   /// RK system: stage update of fluid and bodies with the same coefficients.
   void stageUpdate(double a, double b, double dt);
+  /// Symplectic corrector of fluid and bodies (fluid/SymplecticStep.hpp). A free body takes
+  /// v = v^n + Δt·a and x = x^n + ½Δt·(v^n + v); an imposed body moves with the velocity of the
+  /// mid-step evaluation, x = x^n + Δt·v(t + ½Δt).
+  void symplecticCorrect(double dt);
 
   /// The fluid.
   fluid::FluidSolver& fluid() { return fluid_; }

@@ -1,8 +1,9 @@
 #pragma once
 /// @file RigidBodyStepper.hpp
-/// One rigid body without fluid as a System of fluid/Rk3Ssp.hpp: the body state is advanced by
-/// the project's RK3 (Shu & Osher 1988, Oger et al. 2006 §2.3) with accelerations from a
-/// BodyDynamics oracle. For tests and for the ballistic phase before water entry.
+/// One rigid body without fluid as a System of fluid/TimeIntegrator.hpp: the body state is
+/// advanced by the project's RK3 (Shu & Osher 1988, Oger et al. 2006 §2.3) or its symplectic
+/// scheme with accelerations from a BodyDynamics oracle. For tests and for the ballistic phase
+/// before water entry.
 
 #include <functional>
 
@@ -27,6 +28,8 @@ class RigidBodyStepper {
   void evaluateRates(double t);
   /// u ← a·u⁰ + b·(u + Δt·L(u)), one Shu-Osher stage (fluid/Rk3Ssp.hpp).
   void stageUpdate(double a, double b, double dt);
+  /// Symplectic corrector (fluid/SymplecticStep.hpp): v = v⁰ + Δt·a, x = x⁰ + ½Δt·(v⁰ + v).
+  void symplecticCorrect(double dt);
 
   /// Current state.
   const BodyState& state() const { return state_; }

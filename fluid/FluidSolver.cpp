@@ -304,6 +304,20 @@ void FluidSolver::stageUpdate(double a, double b, double dt) {
   }
 }
 
+void FluidSolver::symplecticCorrect(double dt) {
+  const std::size_t n = ps_.fluidCount();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double vx = vx0_[i] + dt * ax_[i];
+    const double vy = vy0_[i] + dt * ay_[i];
+    ps_.x[i] = x0_[i] + 0.5 * dt * (vx0_[i] + vx);
+    ps_.y[i] = y0_[i] + 0.5 * dt * (vy0_[i] + vy);
+    ps_.vx[i] = vx;
+    ps_.vy[i] = vy;
+    ps_.rho[i] = rho0_[i] + dt * drho_[i];
+  }
+}
+
 double FluidSolver::stableTimeStep() const {
   const std::size_t n = ps_.fluidCount();
   double dt = std::numeric_limits<double>::infinity();

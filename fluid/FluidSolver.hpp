@@ -89,6 +89,9 @@ class FluidSolver {
   void evaluateRates(double t);
   /// RK system: u = a·u^n + b·(u + Δt·L(u)).
   void stageUpdate(double a, double b, double dt);
+  /// Symplectic corrector (SymplecticStep.hpp): v = v^n + Δt·a, ρ = ρ^n + Δt·dρ/dt with the
+  /// rates of the last evaluation, then x = x^n + ½Δt·(v^n + v).
+  void symplecticCorrect(double dt);
 
   /// Time step [s]: K·min_i h_i / (c_i + |v_i|), or with StepRule::Oger2006
   /// K·min_i h_i / (c_i·(1 + 0.6α)), Oger et al. 2006 (15).

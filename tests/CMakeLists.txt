@@ -45,6 +45,7 @@ set(test_pressure_sensor_links slamsph_fluid)
 set(test_progress_links slamsph_run)
 set(test_resolution_advisor_links slamsph_run)
 set(test_rk3_order_links slamsph_fluid)
+set(test_symplectic_step_links slamsph_fluid)
 set(test_run_report_links slamsph_io)
 set(test_time_step_links slamsph_fluid)
 

@@ -107,11 +107,18 @@ enum class TimeStepRule {
   Oger2006         ///< K·min h_i/(c_i·(1 + 0.6α)), Oger et al. 2006 (15)
 };
 
+/// The time integrator (`time.integrator`); fluid/TimeIntegrator.hpp has the schemes.
+enum class TimeIntegrator {
+  Rk3Ssp,     ///< third-order SSP Runge-Kutta, Oger et al. 2006 §2.3 (the default)
+  Symplectic  ///< second-order symplectic position-Verlet predictor-corrector
+};
+
 /// `[time]`: integration, Oger et al. 2006 third-order Runge-Kutta with step (15).
 struct TimeConfig {
   double end_s = 1.0;                                     ///< simulated end time [s]
   double cfl = 0.23;                                      ///< K of the time step (15) [-]
   TimeStepRule step_rule = TimeStepRule::SoundPlusSpeed;  ///< what sets the step
+  TimeIntegrator integrator = TimeIntegrator::Rk3Ssp;     ///< the time integrator
   double dt_max_s = 1.0e-3;                               ///< upper bound of the step [s]
   long max_steps = 0;  ///< stop after this many steps (0: no limit)
 };

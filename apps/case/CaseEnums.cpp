@@ -40,6 +40,11 @@ constexpr std::array<std::pair<TimeStepRule, std::string_view>, 2> kStepRuleName
     {TimeStepRule::Oger2006, "oger2006"},
 }};
 
+constexpr std::array<std::pair<TimeIntegrator, std::string_view>, 2> kIntegratorNames{{
+    {TimeIntegrator::Rk3Ssp, "rk3_ssp"},
+    {TimeIntegrator::Symplectic, "symplectic"},
+}};
+
 constexpr std::array<std::pair<HullShapeKind, std::string_view>, 3> kHullShapeNames{{
     {HullShapeKind::Wedge, "wedge"},
     {HullShapeKind::Cylinder, "cylinder"},
@@ -123,6 +128,9 @@ std::string_view toString(GhostPressureRule rule) {
 std::string_view toString(TimeStepRule rule) {
   return nameOf(kStepRuleNames, rule);
 }
+std::string_view toString(TimeIntegrator scheme) {
+  return nameOf(kIntegratorNames, scheme);
+}
 std::string_view toString(HullShapeKind shape) {
   return nameOf(kHullShapeNames, shape);
 }
@@ -161,6 +169,9 @@ std::optional<GhostPressureRule> ghostPressureRuleFromString(std::string_view na
 std::optional<TimeStepRule> timeStepRuleFromString(std::string_view name) {
   return valueOf<TimeStepRule>(kStepRuleNames, name);
 }
+std::optional<TimeIntegrator> integratorFromString(std::string_view name) {
+  return valueOf<TimeIntegrator>(kIntegratorNames, name);
+}
 std::optional<HullShapeKind> hullShapeKindFromString(std::string_view name) {
   return valueOf<HullShapeKind>(kHullShapeNames, name);
 }
@@ -197,6 +208,9 @@ std::vector<std::string> ghostPressureRuleNames() {
 }
 std::vector<std::string> timeStepRuleNames() {
   return namesOf(kStepRuleNames);
+}
+std::vector<std::string> integratorNames() {
+  return namesOf(kIntegratorNames);
 }
 std::vector<std::string> hullShapeKindNames() {
   return namesOf(kHullShapeNames);

@@ -23,6 +23,8 @@ std::string_view toString(TankShape shape);
 std::string_view toString(GhostPressureRule rule);
 /// Case-file name of a time-step rule: "sound_plus_speed" or "oger2006".
 std::string_view toString(TimeStepRule rule);
+/// Case-file name of a time integrator.
+std::string_view toString(TimeIntegrator scheme);
 /// Case-file name of a hull shape: "wedge", "cylinder" or "polygon".
 std::string_view toString(HullShapeKind shape);
 /// Case-file name of a body mode: "fixed", "imposed" or "free".
@@ -49,6 +51,8 @@ std::optional<TankShape> tankShapeFromString(std::string_view name);
 std::optional<GhostPressureRule> ghostPressureRuleFromString(std::string_view name);
 /// The time-step rule spelled `name`, or nothing.
 std::optional<TimeStepRule> timeStepRuleFromString(std::string_view name);
+/// The integrator called `name`, if any.
+std::optional<TimeIntegrator> integratorFromString(std::string_view name);
 /// The hull shape spelled `name`, or nothing.
 std::optional<HullShapeKind> hullShapeKindFromString(std::string_view name);
 /// The body mode spelled `name`, or nothing.
@@ -75,6 +79,8 @@ std::vector<std::string> tankShapeNames();
 std::vector<std::string> ghostPressureRuleNames();
 /// Every case-file name of TimeStepRule, in declaration order.
 std::vector<std::string> timeStepRuleNames();
+/// Every case-file name of TimeIntegrator, in declaration order.
+std::vector<std::string> integratorNames();
 /// Every case-file name of HullShapeKind, in declaration order.
 std::vector<std::string> hullShapeKindNames();
 /// Every case-file name of BodyMode, in declaration order.

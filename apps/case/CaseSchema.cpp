@@ -106,6 +106,11 @@ const std::vector<Key<TimeConfig>>& timeKeys() {
              "what sets the step: K·min h_i/(c_i + \\|v_i\\|) (each particle's speed added to its "
              "sound speed, beyond the paper), or K·min h_i/(c_i·(1 + 0.6α)), Oger et al. 2006 "
              "(15) as printed (docs/performance.md, \"The step (15) as the paper has it\")"),
+      choice("integrator", &S::integrator, integratorFromString, integratorNames(),
+             "time integrator: the third-order SSP Runge-Kutta of Oger et al. 2006 §2.3 (three "
+             "evaluations of the fluid and body rates a step), or the second-order symplectic "
+             "position-Verlet predictor-corrector of DualSPHysics (two a step; "
+             "docs/performance.md, \"The integrators\")"),
       number("dt_max_s", &S::dt_max_s, "s", positive(), "upper bound of the step"),
       integer("max_steps", &S::max_steps, "–", nonNegative(),
               "stop after this many steps (0: no limit)"),

@@ -15,10 +15,11 @@
 #include "apps/case/CaseError.hpp"
 #include "apps/run/EntryKinematics.hpp"
 #include "apps/run/Simulation.hpp"
+#include "apps/scene/SceneBuilder.hpp"
 #include "bodies/Angle.hpp"
 #include "coupling/CoupledSystem.hpp"
 #include "fluid/GradedLayout.hpp"
-#include "fluid/Rk3Ssp.hpp"
+#include "fluid/TimeIntegrator.hpp"
 
 namespace slamsph::app {
 namespace {
@@ -170,8 +171,12 @@ double expectedFlowSpeed(const CaseConfig& cfg) {
   return u;
 }
 
-double referenceRate(int threads, double particles) {
-  const double two_threads = 2.4e6 * std::pow(std::max(particles, 1.0) / 1.0e5, kRateExponent);
+double referenceRate(int threads, double particles, fluid::Integrator scheme) {
+  // Particle steps per second of RK3 on the project's 2-core machine; a step costs in
+  // proportion to its evaluations of the rates.
+  const double rk3 = 3.0 / fluid::evaluationsPerStep(scheme);
+  const double two_threads =
+      rk3 * 2.4e6 * std::pow(std::max(particles, 1.0) / 1.0e5, kRateExponent);
   return threads >= 2 ? two_threads * (1.0 + 0.35 * (threads - 2) / 2.0) : 0.6 * two_threads;
 }
 
@@ -185,7 +190,7 @@ CostEstimate estimateCost(const CaseConfig& cfg, int threads) {
   e.steps = std::ceil(e.stepped_time_s / e.dt_s);
   if (cfg.time.max_steps > 0) e.steps = std::min(e.steps, static_cast<double>(cfg.time.max_steps));
   e.threads = std::max(1, threads);
-  e.rate = referenceRate(e.threads, e.particles);
+  e.rate = referenceRate(e.threads, e.particles, integrator(cfg));
   e.wall_s = e.particles * e.steps / e.rate;
   return e;
 }
@@ -241,7 +246,7 @@ MeasuredRate measureRate(const CaseConfig& cfg, int threads) {
         particle_steps = 0.0;
       }
       system.beginStep();
-      fluid::rk3Step(system, t, dt);
+      fluid::advance(system, integrator(coarse), t, dt);
       t += dt;
       system.pushMotion(t);
       particle_steps += static_cast<double>(sim.fluid().particles().fluidCount());

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "apps/case/CaseConfig.hpp"
+#include "fluid/TimeIntegrator.hpp"
 
 namespace slamsph::app {
 
@@ -47,8 +48,10 @@ double expectedFlowSpeed(const CaseConfig& cfg);
 
 /// Rate of the project's 2-core machine for `threads` threads at `particles` particles
 /// [particle-steps/s]: 2.4·10⁶ on 2 threads for the wedge runs of docs/validation, 0.6 of it on
-/// one thread, falling as particles^−0.09 from 100 000 (the resolution studies' trend).
-double referenceRate(int threads, double particles);
+/// one thread, falling as particles^−0.09 from 100 000 (the resolution studies' trend), with
+/// RK3; a scheme with fewer evaluations a step steps faster in proportion.
+double referenceRate(int threads, double particles,
+                     fluid::Integrator scheme = fluid::Integrator::Rk3Ssp);
 
 /// The estimate of `cfg` on `threads` threads, with the reference rate.
 CostEstimate estimateCost(const CaseConfig& cfg, int threads);

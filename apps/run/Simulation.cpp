@@ -28,7 +28,7 @@
 #include "apps/scene/BodyBuilder.hpp"
 #include "apps/scene/SceneBuilder.hpp"
 #include "fluid/HealthCheck.hpp"
-#include "fluid/Rk3Ssp.hpp"
+#include "fluid/TimeIntegrator.hpp"
 
 namespace slamsph::app {
 
@@ -187,7 +187,7 @@ RunOutcome Simulation::runLoop(const RunOptions& opt) {
       stop = std::min(stop, o->nextStop(s.clk));
     const double dt = nextTimeStep(s.clk.t, stop);
     const double t_before = s.clk.t;
-    fluid::rk3Step(*system_, s.clk.t, dt);
+    fluid::advance(*system_, integrator(cfg_), s.clk.t, dt);
     s.clk.t = (s.clk.t + dt >= stop - 1e-15 * stop) ? stop : s.clk.t + dt;
     system_->pushMotion(s.clk.t);
     ++s.clk.step;

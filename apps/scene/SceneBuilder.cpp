@@ -7,6 +7,11 @@
 
 namespace slamsph::app {
 
+fluid::Integrator integrator(const CaseConfig& cfg) {
+  return cfg.time.integrator == TimeIntegrator::Symplectic ? fluid::Integrator::Symplectic
+                                                           : fluid::Integrator::Rk3Ssp;
+}
+
 fluid::FluidParams fluidParams(const CaseConfig& cfg) {
   fluid::FluidParams prm;
   prm.eos = {cfg.fluid.rho0_kgm3, cfg.fluid.c0_ms, cfg.fluid.gamma, cfg.fluid.p0_pa};

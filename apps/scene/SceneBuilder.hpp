@@ -7,6 +7,7 @@
 #include "apps/case/CaseConfig.hpp"
 #include "coupling/CoupledSystem.hpp"
 #include "fluid/FluidSolver.hpp"
+#include "fluid/TimeIntegrator.hpp"
 
 namespace slamsph::app {
 
@@ -26,5 +27,7 @@ fluid::FluidSolver buildFluid(const CaseConfig& cfg,
 fluid::FluidSolver buildFluid(const CaseConfig& cfg);
 /// Coupling options of a case (pressure integration with d = 5·h0, dry gap 2Δx0).
 coupling::CouplingParams couplingParams(const CaseConfig& cfg);
+/// The time integrator of `time.integrator`.
+fluid::Integrator integrator(const CaseConfig& cfg);
 
 }  // namespace slamsph::app

@@ -1,6 +1,6 @@
-/// Free fall without fluid through DART and the coupled RK3:
-/// y(t) = y0 + v0·t − g·t²/2 to 1e-12 relative, in 1 DOF and in 3 DOF; and the coupled
-/// integrator's order on a body with a spring-like imposed load is covered by the stepper test.
+/// Free fall without fluid through DART and the coupled integrators (RK3 and symplectic):
+/// y(t) = y0 + v0·t − g·t²/2 to 1e-12 relative, in 1 DOF and in 3 DOF; and each coupled
+/// integrator's order on a body held by a spring.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "bodies/HullShapes.hpp"
 #include "coupling/CoupledSystem.hpp"
-#include "fluid/Rk3Ssp.hpp"
+#include "fluid/TimeIntegrator.hpp"
 
 using namespace slamsph;
 
@@ -42,7 +42,7 @@ class DryBodyScene {
   std::unique_ptr<coupling::CoupledSystem> system_;
 };
 
-double fallAndCompare(coupling::DofSet dofs) {
+double fallAndCompare(coupling::DofSet dofs, fluid::Integrator scheme) {
   const double g = 9.81, y0 = 1.3, v0 = -0.7, vx0 = 0.4;
   coupling::CoupledBody body{"c", bodies::makeCylinder(0.1, 32)};
   body.mode = coupling::MotionMode::Free;
@@ -55,7 +55,7 @@ double fallAndCompare(coupling::DofSet dofs) {
   const double dt = 1e-3;
   for (int k = 0; k < 400; ++k) {
     sys.beginStep();
-    fluid::rk3Step(sys, t, dt);
+    fluid::advance(sys, scheme, t, dt);
     t += dt;
     const auto& s = sys.bodies()[0].state;
     const double y_exact = y0 + v0 * t - 0.5 * g * t * t;
@@ -70,18 +70,20 @@ double fallAndCompare(coupling::DofSet dofs) {
 }  // namespace
 
 TEST(CoupledFreeFall, OneDofMatchesTheParabola) {
-  // RK3 integrates a constant acceleration exactly: only round-off remains.
-  EXPECT_LT(fallAndCompare(coupling::DofSet{coupling::Dof::Y}), 1e-12);
+  // Both schemes integrate a constant acceleration exactly: only round-off remains.
+  for (const auto scheme : {fluid::Integrator::Rk3Ssp, fluid::Integrator::Symplectic})
+    EXPECT_LT(fallAndCompare(coupling::DofSet{coupling::Dof::Y}, scheme), 1e-12);
 }
 
 TEST(CoupledFreeFall, ThreeDofMatchesTheParabola) {
-  EXPECT_LT(fallAndCompare(coupling::DofSet::all()), 1e-12);
+  for (const auto scheme : {fluid::Integrator::Rk3Ssp, fluid::Integrator::Symplectic})
+    EXPECT_LT(fallAndCompare(coupling::DofSet::all(), scheme), 1e-12);
 }
 
 namespace {
 // A 1-DOF body on a linear spring, through the coupled system (no fluid particles):
 // m·y'' = −k·(y − y_eq) − m·g, exact solution about the shifted equilibrium.
-double springError(int steps) {
+double springError(int steps, fluid::Integrator scheme) {
   const double m = 2.0, k = 50.0, g = 9.81, y_eq = 1.0, y0 = 1.2, t_end = 1.0;
   const double w = std::sqrt(k / m), y_rest = y_eq - m * g / k;
   coupling::CoupledBody body{"spring", bodies::makeCylinder(0.05, 16)};
@@ -96,15 +98,24 @@ double springError(int steps) {
   coupling::CoupledSystem& sys = scene.system();
   const double dt = t_end / steps;
   for (int n = 0; n < steps; ++n)
-    fluid::rk3Step(sys, n * dt, dt);
+    fluid::advance(sys, scheme, n * dt, dt);
   const double exact = y_rest + (y0 - y_rest) * std::cos(w * t_end);
   return std::abs(sys.bodies()[0].state.y - exact);
 }
 }  // namespace
 
 TEST(CoupledIntegrator, IsThirdOrderOnASpring) {
-  const double e1 = springError(100), e2 = springError(200), e3 = springError(400);
+  const auto rk3 = fluid::Integrator::Rk3Ssp;
+  const double e1 = springError(100, rk3), e2 = springError(200, rk3), e3 = springError(400, rk3);
   EXPECT_GE(e1 / e2, 7.0);  // third order: 8 when dt halves; ≥ 7 leaves room for round-off
   EXPECT_GE(e2 / e3, 7.0);
   EXPECT_LE(e1 / e2, 9.0);
+}
+
+TEST(CoupledIntegrator, SymplecticIsSecondOrderOnASpring) {
+  const auto sym = fluid::Integrator::Symplectic;
+  const double e1 = springError(100, sym), e2 = springError(200, sym), e3 = springError(400, sym);
+  EXPECT_GE(e1 / e2, 3.6);  // second order: 4 when dt halves; 3.6 leaves room for higher terms
+  EXPECT_GE(e2 / e3, 3.6);
+  EXPECT_LE(e1 / e2, 4.4);  // and not third order (the wrong scheme would pass the bound above)
 }
