@@ -231,10 +231,11 @@ int check(const CommandLine& cl) {
                  "flow will not stay weakly compressible (Mach > 0.1)\n",
                  cfg.fluid.c0_ms, u);
   }
-  if (cfg.time.cfl > 1.0) {
+  if (cfg.time.cfl > 0.5) {
     std::fprintf(stderr,
-                 "warning: time.cfl = %g is above 1: the RK3 step (15) is expected to be unstable "
-                 "(Oger et al. 2006 use 0.23)\n",
+                 "warning: time.cfl = %g is above 0.5, the largest step factor with which the "
+                 "hard cases of cases/stability/ stay stable (both integrators fail them at 0.7; "
+                 "the default is 0.4, Oger et al. 2006 use 0.23 with RK3)\n",
                  cfg.time.cfl);
   }
   return 0;

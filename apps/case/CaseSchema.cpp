@@ -100,8 +100,9 @@ const std::vector<Key<TimeConfig>>& timeKeys() {
   static const std::vector<Key<S>> keys{
       number("end_s", &S::end_s, "s", positive(), "simulated end time"),
       number("cfl", &S::cfl, "–", openClosed(0.0, 3.0),
-             "factor K of the time step (15); above about 1 the scheme is unstable (`slamsph "
-             "check` warns; the run then stops on its health checks)"),
+             "factor K of the time step (15); the hard cases of cases/stability/ stay stable up "
+             "to 0.5 with either integrator and fail at 0.7 (`slamsph check` warns above 0.5; "
+             "a run that goes unstable stops on its health checks)"),
       choice("step_rule", &S::step_rule, timeStepRuleFromString, timeStepRuleNames(),
              "what sets the step: K·min h_i/(c_i + \\|v_i\\|) (each particle's speed added to its "
              "sound speed, beyond the paper), or K·min h_i/(c_i·(1 + 0.6α)), Oger et al. 2006 "

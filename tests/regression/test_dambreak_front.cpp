@@ -26,7 +26,7 @@
 
 #include "apps/case/CaseLoader.hpp"
 #include "apps/scene/SceneBuilder.hpp"
-#include "fluid/Rk3Ssp.hpp"
+#include "fluid/TimeIntegrator.hpp"
 #include "tests/common/CsvTable.hpp"
 
 using namespace slamsph;
@@ -85,7 +85,7 @@ std::vector<Point> simulateFront(const std::string& case_file, const std::vector
   while (t < cfg.time.end_s) {
     solver.beginStep();
     const double dt = std::min(solver.stableTimeStep(), next - t);
-    fluid::rk3Step(solver, t, dt);
+    fluid::advance(solver, app::integrator(cfg), t, dt);
     t += dt;
     if (t >= next - 1e-12) {
       sim.push_back({t * t_scale, frontPosition(solver.particles(), 0.1 * a, dx) / a});

@@ -12,7 +12,8 @@
 
 #include "apps/case/CaseLoader.hpp"
 #include "apps/run/Simulation.hpp"
-#include "fluid/Rk3Ssp.hpp"
+#include "apps/scene/SceneBuilder.hpp"
+#include "fluid/TimeIntegrator.hpp"
 #include "tests/common/CsvTable.hpp"
 
 using namespace slamsph;
@@ -71,7 +72,7 @@ TEST(ZhaoImposed, ForceFollowsZfaAndMomentumTheoryBeforeKnuckleWetting) {
   while (t < cfg.time.end_s - 1e-12) {
     sys.beginStep();
     const double dt = std::min(sys.fluid().stableTimeStep(), cfg.time.end_s - t);
-    fluid::rk3Step(sys, t, dt);
+    fluid::advance(sys, app::integrator(cfg), t, dt);
     t += dt;
     sys.pushMotion(t);
     ts.push_back(t);

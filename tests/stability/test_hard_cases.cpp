@@ -131,12 +131,20 @@ const std::vector<double>& column(const Figures& f, std::size_t k, const std::st
   return f.bodies.at(key);
 }
 
+/// Extra `--set` options from SLAMSPH_HARD_CASES_SET (empty when unset, as in CI): the same
+/// checks then judge another integrator or time step (docs/performance.md, "The integrators").
+std::string extraSettings() {
+  const char* extra = std::getenv("SLAMSPH_HARD_CASES_SET");
+  return extra != nullptr ? std::string(" ") + extra : std::string();
+}
+
 /// Runs `c` with two threads and checks it; returns the figures it measured.
 Figures runAndCheck(const HardCase& c) {
   Figures f;
   const std::string out = std::string(SLAMSPH_TEST_TMP) + "/stability_" + c.tag;
   const std::string cmd = std::string(SLAMSPH_BIN) + " run " + SLAMSPH_SOURCE_DIR +
-                          "/cases/stability/" + c.file + " --quiet --threads 2 --out " + out;
+                          "/cases/stability/" + c.file + " --quiet --threads 2 --out " + out +
+                          extraSettings();
   // Threads that spin at OpenMP barriers make a two-thread run 5-6x slower whenever another
   // process holds one of the two cores (ctest -j2, a shared CI runner): measured 0.26-0.34e6
   // against 1.6-1.7e6 particle force evaluations/s with passive waiting. A caller's choice wins.

@@ -1,7 +1,8 @@
 #pragma once
 /// @file LoadHistory.hpp
 /// The vertical load on body 0 of a case by both estimates, sampled at fixed instants while the
-/// case is stepped as `slamsph run` steps it (RK3, the step cut to land on each instant): what
+/// case is stepped as `slamsph run` steps it (its integrator, the step cut to land on each
+/// instant): what
 /// the regression tests of the wedge entries compare with their references.
 
 #include <algorithm>
@@ -9,7 +10,8 @@
 
 #include "apps/case/CaseConfig.hpp"
 #include "apps/run/Simulation.hpp"
-#include "fluid/Rk3Ssp.hpp"
+#include "apps/scene/SceneBuilder.hpp"
+#include "fluid/TimeIntegrator.hpp"
 
 namespace slamsph::testing_support {
 
@@ -30,7 +32,7 @@ inline LoadHistory sampleLoads(const app::CaseConfig& cfg, double every_s, doubl
   while (t < cfg.time.end_s - 1e-12) {
     sys.beginStep();
     const double dt = std::min(sys.fluid().stableTimeStep(), next - t);
-    fluid::rk3Step(sys, t, dt);
+    fluid::advance(sys, app::integrator(cfg), t, dt);
     t += dt;
     sys.pushMotion(t);
     if (t < next - 1e-12) continue;
