@@ -22,7 +22,7 @@ test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 1500
 
 bench: build
-	@BASE="$(BASE)" bash scripts/bench
+	@BASE="$(BASE)" SET="$(SET)" bash scripts/bench
 
 validate: build
 	@bash scripts/validate

@@ -109,19 +109,20 @@ enum class TimeStepRule {
 
 /// The time integrator (`time.integrator`); fluid/TimeIntegrator.hpp has the schemes.
 enum class TimeIntegrator {
-  Rk3Ssp,     ///< third-order SSP Runge-Kutta, Oger et al. 2006 §2.3
-  Symplectic  ///< second-order symplectic position-Verlet predictor-corrector (the default)
+  Rk3Ssp,     ///< third-order SSP Runge-Kutta, Oger et al. 2006 §2.3 (the default)
+  Symplectic  ///< second-order symplectic position-Verlet predictor-corrector
 };
 
-/// `[time]`: integration. The default is the symplectic scheme at K = 0.4: on the validation
-/// cases it gives the forces of Oger et al. 2006's RK3 at K = 0.23 in half the wall time or
-/// less (docs/performance.md, "The integrators").
+/// `[time]`: integration, by default Oger et al. 2006's third-order Runge-Kutta at K = 0.23.
+/// The symplectic scheme at K = 0.4 gives the same 30° and dam-break results in half the time
+/// but a lower ghost-exchange load early in an entry and at low deadrise (docs/performance.md,
+/// "The integrators").
 struct TimeConfig {
-  double end_s = 1.0;                                      ///< simulated end time [s]
-  double cfl = 0.4;                                        ///< K of the time step (15) [-]
-  TimeStepRule step_rule = TimeStepRule::SoundPlusSpeed;   ///< what sets the step
-  TimeIntegrator integrator = TimeIntegrator::Symplectic;  ///< the time integrator
-  double dt_max_s = 1.0e-3;                                ///< upper bound of the step [s]
+  double end_s = 1.0;                                     ///< simulated end time [s]
+  double cfl = 0.23;                                      ///< K of the time step (15) [-]
+  TimeStepRule step_rule = TimeStepRule::SoundPlusSpeed;  ///< what sets the step
+  TimeIntegrator integrator = TimeIntegrator::Rk3Ssp;     ///< the time integrator
+  double dt_max_s = 1.0e-3;                               ///< upper bound of the step [s]
   long max_steps = 0;  ///< stop after this many steps (0: no limit)
 };
 

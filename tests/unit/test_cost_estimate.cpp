@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "apps/case/CaseLoader.hpp"
 #include "apps/io/FlatJson.hpp"
@@ -19,10 +20,12 @@ std::string sourcePath(const std::string& relative) {
   return std::string(SLAMSPH_SOURCE_DIR) + "/" + relative;
 }
 
-/// A case and the run.json of the run made of it.
+/// A case, the run.json of the run made of it, and whether that run used the symplectic scheme
+/// at K = 0.4 instead of the defaults (the estimate is then made with those settings).
 struct MeasuredRun {
   const char* case_file;
   const char* run_json;
+  bool symplectic = false;
 };
 
 // The acceptance bound of the estimate: within 25 % of a measured run, for particles, memory,
@@ -32,7 +35,10 @@ constexpr double kTolerance = 0.25;
 class PaperRun : public testing::TestWithParam<MeasuredRun> {};
 
 TEST_P(PaperRun, EstimateIsWithinAQuarterOfTheMeasuredRun) {
-  const CaseConfig cfg = loadCase(sourcePath(GetParam().case_file), {});
+  const std::vector<std::string> sets =
+      GetParam().symplectic ? std::vector<std::string>{"time.integrator=symplectic", "time.cfl=0.4"}
+                            : std::vector<std::string>{};
+  const CaseConfig cfg = loadCase(sourcePath(GetParam().case_file), sets);
   const FlatJson run = readFlatJson(sourcePath(GetParam().run_json));
   const int threads = static_cast<int>(run.numbers.at("threads"));
   const CostEstimate e = estimateCost(cfg, threads);
@@ -52,7 +58,13 @@ INSTANTIATE_TEST_SUITE_P(
                     MeasuredRun{"cases/zhao_wedge_drop_1dof.toml",
                                 "docs/validation/zhao_drop_1dof_h1.2mm/run.json"},
                     MeasuredRun{"cases/wedge20_heeled_drop_3dof.toml",
-                                "docs/validation/heeled_drop_3dof/h0.95/run.json"}));
+                                "docs/validation/heeled_drop_3dof/h0.95/run.json"},
+                    MeasuredRun{"cases/zhao_wedge_imposed.toml",
+                                "docs/validation/zhao_imposed_h1.2mm_c80_symplectic/run.json",
+                                true},
+                    MeasuredRun{"cases/zhao_wedge_drop_1dof.toml",
+                                "docs/validation/zhao_drop_1dof_h1.2mm_symplectic/run.json",
+                                true}));
 
 // The layout count is the builder's: exact for blocks, graded and polar half discs.
 TEST(CostEstimate, ParticleCountIsTheBuildersForEveryLayout) {
