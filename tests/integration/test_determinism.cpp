@@ -52,3 +52,10 @@ TEST(Determinism, ParticleShiftingIsBitIdenticalOnOneAndTwoThreads) {
   const std::string shift = " --set physics.particle_shifting=\"lind2012\"";
   expectBitIdentical(runCase(1, "shift_t1", shift), runCase(2, "shift_t2", shift));
 }
+
+TEST(Determinism, SymplecticSchemeIsBitIdenticalOnOneAndTwoThreads) {
+  // The other integrator: its corrector is one more loop over the rows, and the step factor
+  // changes the list's look-ahead.
+  const std::string sym = " --set time.integrator=\"symplectic\" --set time.cfl=0.4";
+  expectBitIdentical(runCase(1, "sym_t1", sym), runCase(2, "sym_t2", sym));
+}
