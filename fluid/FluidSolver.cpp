@@ -199,7 +199,7 @@ void FluidSolver::pushOutOfWalls() {
 }
 
 void FluidSolver::prepare(bool step_start) {
-  pushOutOfWalls();
+  if (step_start || prm_.wall_push_out_every_stage) pushOutOfWalls();
   updatePressure();
   // At a step's start the list is rebuilt early when the coming step would make it due: a
   // look-ahead of 1.25 CFL steps (the step the integrator takes next is at most one; the 0.25

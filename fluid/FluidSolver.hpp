@@ -52,6 +52,8 @@ struct FluidParams {
   /// closer it gets, since ∇W → 0 at r → 0, so a free-surface particle met by a keel, or a thin
   /// jet running up a wall, can slip through.
   bool wall_push_out = true;
+  /// The push-out before every evaluation (each stage state), or only at the start of a step.
+  bool wall_push_out_every_stage = true;
   /// Particle shifting at the start of each step (off: Oger et al. 2006).
   ShiftingRule shifting = ShiftingRule::None;
   /// Correct ρ and v of a shifted particle to first order, φ + ∇φ·δr (Lind et al. 2012).

@@ -71,6 +71,8 @@ struct PhysicsConfig {
   double riemann_eta = 3.0;          ///< its limiter η [-]
   GhostPressureRule ghost_pressure = GhostPressureRule::Copy;  ///< ghost pressure rule
   bool wall_push_out = true;  ///< put particles that crossed a tank wall or a hull back
+  /// The push-out at every evaluation of the rates (true) or at the start of each step only.
+  bool wall_push_out_every_stage = true;
   ParticleShifting particle_shifting = ParticleShifting::None;  ///< shifting variant
   bool shifting_correction = true;  ///< correct ρ and v of a shifted particle to first order
 };

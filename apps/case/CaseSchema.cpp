@@ -78,6 +78,12 @@ const std::vector<Key<PhysicsConfig>>& physicsKeys() {
            "nears the wall, ∇W → 0 at r → 0, so free-surface particles met by a keel, or thin "
            "jets running up a wall, slip through). run.json counts the corrections "
            "(`wall_push_outs`); see docs/reliability.md"),
+      flag("wall_push_out_every_stage", &S::wall_push_out_every_stage,
+           "with the push-out on, apply it before every evaluation of the rates (each stage "
+           "state of the integrator), or, when false, at the start of each step only. RK3's "
+           "first stage is a whole Euler step, whose crossings the push-out corrects; those "
+           "corrections raise the early load of an entry by 3-5 % at h0 = 4 mm "
+           "(docs/performance.md, \"The integrators\")"),
   };
   return keys;
 }

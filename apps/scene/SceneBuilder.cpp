@@ -22,6 +22,7 @@ fluid::FluidParams fluidParams(const CaseConfig& cfg) {
                   : 0.0;
   prm.riemann_eta = cfg.physics.riemann_dissipation ? cfg.physics.riemann_eta : 0.0;
   prm.wall_push_out = cfg.physics.wall_push_out;
+  prm.wall_push_out_every_stage = cfg.physics.wall_push_out_every_stage;
   switch (cfg.physics.particle_shifting) {
     case ParticleShifting::Sun2017:
       prm.shifting = fluid::ShiftingRule::Sun2017;
