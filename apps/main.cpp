@@ -235,7 +235,7 @@ int check(const CommandLine& cl) {
     std::fprintf(stderr,
                  "warning: time.cfl = %g is above 0.5, the largest step factor with which the "
                  "hard cases of cases/stability/ stay stable (both integrators fail them at 0.7; "
-                 "the default is 0.4, Oger et al. 2006 use 0.23 with RK3)\n",
+                 "the default and Oger et al. 2006's is 0.23)\n",
                  cfg.time.cfl);
   }
   return 0;

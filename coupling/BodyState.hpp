@@ -32,6 +32,19 @@ struct BodyAcceleration {
   double alpha = 0.0;  ///< angular acceleration about ẑ [rad/s²]
 };
 
+/// The symplectic corrector of a free body (fluid/SymplecticStep.hpp): from the state s0 at the
+/// start of the step and the mid-step accelerations a, v = v0 + Δt·a, x = x0 + ½Δt·(v0 + v).
+inline BodyState symplecticCorrected(const BodyState& s0, const BodyAcceleration& a, double dt) {
+  BodyState s;
+  s.vx = s0.vx + dt * a.ax;
+  s.vy = s0.vy + dt * a.ay;
+  s.omega = s0.omega + dt * a.alpha;
+  s.x = s0.x + 0.5 * dt * (s0.vx + s.vx);
+  s.y = s0.y + 0.5 * dt * (s0.vy + s.vy);
+  s.theta = s0.theta + 0.5 * dt * (s0.omega + s.omega);
+  return s;
+}
+
 /// One planar degree of freedom, as a bit of a DofSet.
 enum class Dof : unsigned {
   X = 1,     ///< translation of G along x (sway / surge)

@@ -133,12 +133,7 @@ void CoupledSystem::symplecticCorrect(double dt) {
     const BodyState& s0 = saved_[k];
     BodyState& s = b.state;
     if (b.mode == MotionMode::Free) {
-      s.vx = s0.vx + dt * b.acceleration.ax;
-      s.vy = s0.vy + dt * b.acceleration.ay;
-      s.omega = s0.omega + dt * b.acceleration.alpha;
-      s.x = s0.x + 0.5 * dt * (s0.vx + s.vx);
-      s.y = s0.y + 0.5 * dt * (s0.vy + s.vy);
-      s.theta = s0.theta + 0.5 * dt * (s0.omega + s.omega);
+      s = symplecticCorrected(s0, b.acceleration, dt);
     } else {  // imposed: s holds the velocity of t + ½Δt, set by the last evaluation
       s.x = s0.x + dt * s.vx;
       s.y = s0.y + dt * s.vy;

@@ -34,14 +34,7 @@ void RigidBodyStepper::stageUpdate(double a, double b, double dt) {
 }
 
 void RigidBodyStepper::symplecticCorrect(double dt) {
-  BodyState next;
-  next.vx = saved_.vx + dt * rate_.vx;
-  next.vy = saved_.vy + dt * rate_.vy;
-  next.omega = saved_.omega + dt * rate_.omega;
-  next.x = saved_.x + 0.5 * dt * (saved_.vx + next.vx);
-  next.y = saved_.y + 0.5 * dt * (saved_.vy + next.vy);
-  next.theta = saved_.theta + 0.5 * dt * (saved_.omega + next.omega);
-  state_ = next;
+  state_ = symplecticCorrected(saved_, lastAcceleration(), dt);
 }
 
 }  // namespace slamsph::coupling

@@ -174,9 +174,9 @@ double expectedFlowSpeed(const CaseConfig& cfg) {
 double referenceRate(int threads, double particles, fluid::Integrator scheme) {
   // Particle steps per second of RK3 on the project's 2-core machine; a step costs in
   // proportion to its evaluations of the rates.
-  const double rk3 = 3.0 / fluid::evaluationsPerStep(scheme);
+  const double fewer_evaluations = 3.0 / fluid::evaluationsPerStep(scheme);
   const double two_threads =
-      rk3 * 2.4e6 * std::pow(std::max(particles, 1.0) / 1.0e5, kRateExponent);
+      fewer_evaluations * 2.4e6 * std::pow(std::max(particles, 1.0) / 1.0e5, kRateExponent);
   return threads >= 2 ? two_threads * (1.0 + 0.35 * (threads - 2) / 2.0) : 0.6 * two_threads;
 }
 

@@ -32,8 +32,8 @@ TEST(WallPushOut, RkFirstStageMakesNearlyAllOfThem) {
   const double every_stage = pushOuts("rk3_every", "");
   const double step_start = pushOuts("rk3_start", " --set physics.wall_push_out_every_stage=false");
   const double symplectic = pushOuts("sym_every", " --set time.integrator=\"symplectic\"");
-  // measured 444 / 8 / 12: a factor 10 leaves room for changes
-  // of the step sequence, and the first bound keeps the test from passing with no push-outs
+  // measured 444 / 8 / 12: a factor 10 leaves room for changes of the step sequence, and the
+  // first bound keeps the test from passing with no push-outs
   EXPECT_GT(every_stage, 100.0);
   EXPECT_LT(step_start, 0.1 * every_stage);
   EXPECT_LT(symplectic, 0.1 * every_stage);

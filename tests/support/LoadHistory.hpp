@@ -2,8 +2,7 @@
 /// @file LoadHistory.hpp
 /// The vertical load on body 0 of a case by both estimates, sampled at fixed instants while the
 /// case is stepped as `slamsph run` steps it (its integrator, the step cut to land on each
-/// instant): what
-/// the regression tests of the wedge entries compare with their references.
+/// instant): what the regression tests of the wedge entries compare with their references.
 
 #include <algorithm>
 #include <vector>
