@@ -207,7 +207,8 @@ void FluidSolver::prepare(bool step_start) {
   // re-selects the images and so changes their shares between the stages; it remains the
   // fallback that keeps the list exact, and counters().builds_inside_step counts it. The
   // look-ahead is a function of the state alone, so a resumed run decides as the first did.
-  const double dt_ahead = step_start ? 1.25 * stableTimeStep() : 0.0;
+  if (step_start) step_start_dt_ = stableTimeStep();
+  const double dt_ahead = step_start ? 1.25 * step_start_dt_ : 0.0;
   if (!force_rebuild_) {
     // The image shares change only at the start of a step: every stage of a step sees the same
     // images, as the right-hand side of one Runge-Kutta step must.
@@ -228,7 +229,7 @@ void FluidSolver::beginStep() {
 
 void FluidSolver::shiftParticles() {
   const ShiftingParams sp{.rule = prm_.shifting,
-                          .time_step = stableTimeStep(),
+                          .time_step = step_start_dt_,
                           .cfl = prm_.cfl,
                           .c0 = prm_.eos.c0,
                           .h_over_dx = prm_.h_over_dx};

@@ -98,6 +98,9 @@ class FluidSolver {
   /// Time step [s]: K·min_i h_i / (c_i + |v_i|), or with StepRule::Oger2006
   /// K·min_i h_i / (c_i·(1 + 0.6α)), Oger et al. 2006 (15).
   double stableTimeStep() const;
+  /// stableTimeStep() of the state beginStep() left, computed there (the list's look-ahead
+  /// needs it), so that the step itself does not reduce over the particles a second time.
+  double stepStartTimeStep() const { return step_start_dt_; }
 
   /// Particle rows (fluid, then ghosts).
   const ParticleSet& particles() const { return ps_; }
@@ -167,6 +170,7 @@ class FluidSolver {
   std::vector<double> drho_, ax_, ay_;
   std::vector<double> shift_x_, shift_y_;  ///< shifts of the last pass
   ShiftCorrections shift_corr_;            ///< their field corrections
+  double step_start_dt_ = 0.0;             ///< stableTimeStep() at the last step start
   std::vector<double> x0_, y0_, vx0_, vy0_, rho0_;
   std::vector<PairRow> rows_;  // per-row data of the pair loop, packed
   FluidCounters counters_;

@@ -45,7 +45,7 @@ Simulation::Simulation(CaseConfig cfg)
 }
 
 double Simulation::nextTimeStep(double t, double next_output) {
-  double dt = std::min(fluid_.stableTimeStep(), cfg_.time.dt_max_s);
+  double dt = std::min(fluid_.stepStartTimeStep(), cfg_.time.dt_max_s);
   const double to_end = std::min(cfg_.time.end_s, next_output) - t;
   // Land exactly on output and end times; avoid a sliver of a step just before them.
   if (dt >= to_end)
