@@ -66,8 +66,8 @@ double CoupledSystem::ballisticStart(double surface_y, double clearance, double 
   return t_skip;
 }
 
-void CoupledSystem::beginStep() {
-  fluid_.beginStep();
+void CoupledSystem::beginStep(double t, long step) {
+  fluid_.beginStep(t, step);
 }
 
 void CoupledSystem::saveState() {

@@ -59,8 +59,9 @@ class CoupledSystem {
   CoupledSystem(fluid::FluidSolver& fluid, std::vector<CoupledBody> bodies,
                 const CouplingParams& prm);
 
-  /// Start of a step: the fluid's list maintenance (with the current hull poses).
-  void beginStep();
+  /// Start of a step at time t, the step's index `step`: the fluid's list maintenance and
+  /// refinement (with the current hull poses), FluidSolver::beginStep.
+  void beginStep(double t = 0.0, long step = 0);
   /// RK system: saves fluid and body states.
   void saveState();
   /// RK system: rates of fluid and bodies at time t.

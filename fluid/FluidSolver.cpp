@@ -16,6 +16,13 @@ namespace slamsph::fluid {
 FluidSolver::FluidSolver(const FluidParams& prm, ParticleSet particles, WallSet walls)
     : prm_(prm), eos_(prm.eos), ps_(std::move(particles)), walls_(std::move(walls)) {
   ghost_opt_ = {prm_.ghost_pressure, prm_.gravity, &eos_};
+  if (!prm_.refinement_zones.empty()) {
+    double h_max = prm_.refinement_h_max;
+    for (std::size_t i = 0; prm_.refinement_h_max <= 0.0 && i < ps_.fluidCount(); ++i)
+      h_max = std::max(h_max, ps_.h[i]);
+    prm_.refinement.h_over_dx = prm_.h_over_dx;
+    refinement_.emplace(prm_.refinement_zones, h_max, prm_.refinement_growth, prm_.h_over_dx);
+  }
   updatePressure();
 }
 
@@ -219,12 +226,37 @@ void FluidSolver::prepare(bool step_start) {
   rebuild(step_start);  // selects and refreshes the ghosts; rows are reordered only between steps
 }
 
-void FluidSolver::beginStep() {
+void FluidSolver::beginStep(double t, long step) {
   removeEscaped();
   prepare(true);
+  if (refine(t, step)) prepare(true);  // new rows: ghosts and list rebuilt
   if (prm_.shifting == ShiftingRule::None) return;
   shiftParticles();
   prepare(true);  // the ghosts follow their shifted sources; the list is rebuilt when due
+}
+
+bool FluidSolver::refine(double t, long step) {
+  if (!refinement_ || prm_.refinement_every <= 0 || step % prm_.refinement_every != 0) return false;
+  const std::size_t n = ps_.fluidCount();
+  std::vector<double> target(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    target[i] = refinement_->targetH(ps_.x[i], ps_.y[i], t, walls_);
+  std::vector<char> may_merge(n, 0);
+  bool any = false;
+  for (std::size_t i = 0; i < n && !any; ++i)
+    any = ps_.h[i] < prm_.refinement.merge_below * target[i];
+  if (any) {  // the kernel sums (one pair pass) only when some row may merge
+    const std::vector<double> sum = shepardSums();
+    for (std::size_t i = 0; i < n; ++i)
+      may_merge[i] = sum[i] >= prm_.refinement_surface_sum;
+  }
+  const RefinementStats st = refineParticles(ps_, target, may_merge, walls_, prm_.refinement);
+  counters_.splits += st.splits;
+  counters_.merges += st.merges;
+  if (st.splits == 0 && st.merges == 0) return false;
+  force_rebuild_ = true;
+  return true;
 }
 
 void FluidSolver::shiftParticles() {

@@ -3,15 +3,18 @@
 /// The weakly-compressible SPH fluid of Oger et al. 2006 §2, as a Runge-Kutta system.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "bodies/Wrench2.hpp"
 #include "fluid/FluidRestart.hpp"
 #include "fluid/GhostBuilder.hpp"
 #include "fluid/NeighbourList.hpp"
+#include "fluid/ParticleRefinement.hpp"
 #include "fluid/ParticleSet.hpp"
 #include "fluid/ParticleShifting.hpp"
 #include "fluid/RateEvaluator.hpp"
+#include "fluid/RefinementField.hpp"
 #include "fluid/TaitEos.hpp"
 #include "fluid/WallSet.hpp"
 
@@ -58,7 +61,16 @@ struct FluidParams {
   ShiftingRule shifting = ShiftingRule::None;
   /// Correct ρ and v of a shifted particle to first order, φ + ∇φ·δr (Lind et al. 2012).
   bool shifting_correction = true;
-  double h_over_dx = 1.23;                 ///< h/Δx of the layout, for the shifting's W(Δx) [-]
+  double h_over_dx = 1.23;  ///< h/Δx of the layout, for the shifting's W(Δx) [-]
+  /// Adaptive particle refinement (ParticleRefinement.hpp) towards these zones; none: every
+  /// particle keeps its h.
+  std::vector<RefinementZone> refinement_zones;
+  double refinement_h_max = 0.0;    ///< coarsest target h (0: the largest initial h) [m]
+  double refinement_growth = 1.03;  ///< growth per ring of the target h outside a zone [-]
+  int refinement_every = 10;        ///< steps between two split/merge passes
+  /// Rows whose kernel sum Σ m_j/ρ_j W_ij is below this (a free surface) do not merge [-].
+  double refinement_surface_sum = 0.95;
+  RefinementParams refinement;             ///< split and merge thresholds
   DomainBox domain{-1e9, 1e9, -1e9, 1e9};  ///< particles leaving it are removed
 };
 
@@ -73,6 +85,8 @@ struct FluidCounters {
   std::size_t builds_inside_step = 0;  ///< list builds at an RK stage (not at a step's start)
   double max_shift_over_h = 0.0;       ///< largest particle shift of a step, in h [-]
   std::size_t shifts_capped = 0;       ///< shifts cut to their cap (ShiftingParams)
+  std::size_t splits = 0;              ///< particles split into four (refinement)
+  std::size_t merges = 0;              ///< pairs merged into one (refinement)
 };
 
 /// Fluid state, ghosts, neighbour list and rates; advanced by rk3Step().
@@ -83,8 +97,10 @@ class FluidSolver {
 
   /// Step preparation at the start of a step: removes escaped particles, reorders by cell
   /// and rebuilds ghosts and neighbours when due; with particle shifting on, shifts the
-  /// particles once (so it is called once per step) and refreshes the ghosts.
-  void beginStep();
+  /// particles once (so it is called once per step) and refreshes the ghosts. With refinement
+  /// zones, splits and merges particles at every refinement_every-th step (`step`, the step's
+  /// index, so that a resumed run refines at the same steps), the zones placed at time `t` [s].
+  void beginStep(double t = 0.0, long step = 0);
   /// RK system: copies the state at the start of the step.
   void saveState();
   /// RK system: pressures, ghosts, neighbours (when due) and the rates at time t.
@@ -156,6 +172,7 @@ class FluidSolver {
   void rebuild(bool allow_reorder);
   void removeEscaped();
   void shiftParticles();
+  bool refine(double t, long step);
   void pushOutOfWalls();
   void selectNearWalls();
   void rowSkins(std::vector<double>& skins);
@@ -181,6 +198,7 @@ class FluidSolver {
   std::vector<char> near_flag_;                 // scratch of the selection above
   std::vector<float> speed_order_;              // scratch of rowSkins()
   std::vector<double> restart_skins_;           // fluid skins to rebuild with on a restart
+  std::optional<RefinementField> refinement_;   // target h, with refinement zones only
   bool force_rebuild_ = true;
   long last_sort_build_ = -1000000;  // list build count at the last reordering
 };

@@ -332,4 +332,9 @@ double WallSet::hullDepth(int k, double x, double y) const {
   return std::max(0.0, -hull.polygon.closestPoint(hull.motion.pose.toBody({x, y})).signed_distance);
 }
 
+double WallSet::hullDistance(int k, double x, double y) const {
+  const Hull& hull = hulls_[static_cast<std::size_t>(k)];
+  return hull.polygon.closestPoint(hull.motion.pose.toBody({x, y})).signed_distance;
+}
+
 }  // namespace slamsph::fluid

@@ -73,6 +73,8 @@ class WallSet {
   /// How deep the point (x, y) lies inside hull k: its distance to the hull boundary when
   /// inside, 0 outside [m].
   double hullDepth(int k, double x, double y) const;
+  /// Signed distance from (x, y) to the boundary of hull k: positive outside, negative inside [m].
+  double hullDistance(int k, double x, double y) const;
   /// When (x, y) is inside hull k, mirrors the point across the tangent at the nearest hull
   /// point (back into the fluid) and reflects the normal velocity relative to the wall,
   /// (v − V_M)·n → |(v − V_M)·n|; returns whether it moved the particle.

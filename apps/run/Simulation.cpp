@@ -181,7 +181,7 @@ RunOutcome Simulation::runLoop(const RunOptions& opt) {
   SignalGuard signals;
   while (s.clk.t < cfg_.time.end_s &&
          (cfg_.time.max_steps <= 0 || s.clk.step < cfg_.time.max_steps)) {
-    system_->beginStep();
+    system_->beginStep(s.clk.t, s.clk.step);
     double stop = RunOutput::kNever;  // the steps land on every output's times
     for (const auto& o : s.outputs)
       stop = std::min(stop, o->nextStop(s.clk));
@@ -248,7 +248,7 @@ void Simulation::openRun(const RunOptions& opt, Session& s) {
     s.clk.t = std::min(system_->ballisticStart(surfaceHeight(), 2.0 * cfg_.fluid.h0_m, gravity()),
                        cfg_.time.end_s);
     s.clk.skipped_time_s = s.clk.t;
-    system_->beginStep();
+    system_->beginStep(s.clk.t, s.clk.step);
     for (const auto& o : s.outputs)
       o->start(c);
   }

@@ -1,0 +1,170 @@
+#include "fluid/ParticleRefinement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+namespace slamsph::fluid {
+
+namespace {
+
+struct Row {
+  double x, y, vx, vy, rho, h, m;
+  std::int64_t id;
+};
+
+Row rowOf(const ParticleSet& ps, std::size_t i) {
+  return {ps.x[i], ps.y[i], ps.vx[i], ps.vy[i], ps.rho[i], ps.h[i], ps.m[i], ps.id[i]};
+}
+
+bool clearOfWalls(const WallSet& walls, double x, double y, double margin) {
+  return !walls.mayCross(x, y, margin);
+}
+
+/// Splits `r` into four until each child is within split_above of `target`, appending to out.
+/// Returns the number of splits made.
+std::size_t splitInto(const Row& r, double target, const WallSet& walls,
+                      const RefinementParams& prm, std::int64_t& next_id, std::vector<Row>& out) {
+  if (!(r.h > prm.split_above * target)) {
+    out.push_back(r);
+    return 0;
+  }
+  const double dx = r.h / prm.h_over_dx, q = 0.25 * dx;
+  const double ox[4] = {-q, q, -q, q}, oy[4] = {-q, -q, q, q};
+  const double margin = prm.wall_clearance * 0.5 * dx;  // the children's own Δx is dx/2
+  for (int c = 0; c < 4; ++c) {
+    if (!clearOfWalls(walls, r.x + ox[c], r.y + oy[c], margin)) {
+      out.push_back(r);
+      return 0;
+    }
+  }
+  std::size_t splits = 1;
+  for (int c = 0; c < 4; ++c) {
+    Row child = r;
+    child.x = r.x + ox[c];
+    child.y = r.y + oy[c];
+    child.m = 0.25 * r.m;  // exact in binary: four children sum to the parent's mass
+    child.h = 0.5 * r.h;
+    child.id = c == 0 ? r.id : next_id++;
+    splits += splitInto(child, target, walls, prm, next_id, out);
+  }
+  return splits;
+}
+
+std::int64_t cellKey(double x, double y, double size) {
+  const auto ix = static_cast<std::int64_t>(std::floor(x / size));
+  const auto iy = static_cast<std::int64_t>(std::floor(y / size));
+  return ix * 73856093LL ^ iy * 19349663LL;
+}
+
+/// Pairs the merge candidates: partner[k] = index (into `cand`) of k's partner, or −1.
+std::vector<std::ptrdiff_t> pairCandidates(const ParticleSet& ps, const std::vector<std::size_t>& cand,
+                                           const RefinementParams& prm) {
+  double size = 0.0;
+  for (const std::size_t i : cand)
+    size = std::max(size, 1.5 * ps.h[i] / prm.h_over_dx);
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+  for (std::size_t k = 0; k < cand.size(); ++k)
+    cells[cellKey(ps.x[cand[k]], ps.y[cand[k]], size)].push_back(k);
+  std::vector<std::ptrdiff_t> partner(cand.size(), -1);
+  for (std::size_t k = 0; k < cand.size(); ++k) {
+    if (partner[k] >= 0) continue;
+    const std::size_t i = cand[k];
+    const double reach = 1.5 * ps.h[i] / prm.h_over_dx;
+    double best = reach * reach;
+    std::ptrdiff_t best_k = -1;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const auto it = cells.find(cellKey(ps.x[i] + dx * size, ps.y[i] + dy * size, size));
+        if (it == cells.end()) continue;
+        for (const std::size_t l : it->second) {
+          if (l == k || partner[l] >= 0) continue;
+          const std::size_t j = cand[l];
+          const double ratio = ps.h[j] / ps.h[i];
+          if (ratio > 1.25 || ratio < 0.8) continue;
+          const double d2 = (ps.x[j] - ps.x[i]) * (ps.x[j] - ps.x[i]) +
+                            (ps.y[j] - ps.y[i]) * (ps.y[j] - ps.y[i]);
+          // Nearest first; at equal distance the lower index, so the choice is reproducible.
+          if (d2 < best || (d2 == best && best_k >= 0 && static_cast<std::ptrdiff_t>(l) < best_k)) {
+            best = d2;
+            best_k = static_cast<std::ptrdiff_t>(l);
+          }
+        }
+      }
+    }
+    if (best_k >= 0) {
+      partner[k] = best_k;
+      partner[static_cast<std::size_t>(best_k)] = static_cast<std::ptrdiff_t>(k);
+    }
+  }
+  return partner;
+}
+
+}  // namespace
+
+RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_h,
+                                std::span<const char> may_merge, const WallSet& walls,
+                                const RefinementParams& prm) {
+  const std::size_t n = ps.fluidCount();
+  if (target_h.size() < n || may_merge.size() < n) {
+    throw std::invalid_argument("refineParticles: a target h and a merge flag per fluid row");
+  }
+  std::int64_t next_id = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    next_id = std::max(next_id, ps.id[i] + 1);
+
+  std::vector<std::size_t> cand;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (may_merge[i] && ps.h[i] < prm.merge_below * target_h[i]) cand.push_back(i);
+  }
+  const std::vector<std::ptrdiff_t> partner = pairCandidates(ps, cand, prm);
+  // other[i]: for the first row of a pair, the other row; −2 for the second (dropped).
+  std::vector<std::ptrdiff_t> other(n, -1);
+  RefinementStats st;
+  for (std::size_t k = 0; k < cand.size(); ++k) {
+    if (partner[k] < 0 || static_cast<std::size_t>(partner[k]) < k) continue;
+    const std::size_t a = cand[k], b = cand[static_cast<std::size_t>(partner[k])];
+    const double m = ps.m[a] + ps.m[b];
+    const double x = (ps.m[a] * ps.x[a] + ps.m[b] * ps.x[b]) / m;
+    const double y = (ps.m[a] * ps.y[a] + ps.m[b] * ps.y[b]) / m;
+    const double h = std::sqrt(ps.h[a] * ps.h[a] + ps.h[b] * ps.h[b]);
+    if (!clearOfWalls(walls, x, y, prm.wall_clearance * h / prm.h_over_dx)) continue;
+    other[a] = static_cast<std::ptrdiff_t>(b);
+    other[b] = -2;
+  }
+
+  std::vector<Row> out;
+  out.reserve(n + n / 8);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (other[i] == -2) continue;
+    if (other[i] >= 0) {
+      const std::size_t b = static_cast<std::size_t>(other[i]);
+      const Row ra = rowOf(ps, i), rb = rowOf(ps, b);
+      Row r;
+      r.m = ra.m + rb.m;
+      r.x = (ra.m * ra.x + rb.m * rb.x) / r.m;
+      r.y = (ra.m * ra.y + rb.m * rb.y) / r.m;
+      r.vx = (ra.m * ra.vx + rb.m * rb.vx) / r.m;
+      r.vy = (ra.m * ra.vy + rb.m * rb.vy) / r.m;
+      r.rho = r.m / (ra.m / ra.rho + rb.m / rb.rho);
+      r.h = std::sqrt(ra.h * ra.h + rb.h * rb.h);
+      r.id = std::min(ra.id, rb.id);
+      out.push_back(r);
+      ++st.merges;
+      continue;
+    }
+    st.splits += splitInto(rowOf(ps, i), target_h[i], walls, prm, next_id, out);
+  }
+  if (st.splits == 0 && st.merges == 0) return st;  // ps untouched, ghost rows included
+  ParticleSet next;
+  for (const Row& r : out)
+    next.addFluid(r.x, r.y, r.vx, r.vy, r.rho, r.h, r.m, r.id);
+  ps = std::move(next);
+  return st;
+}
+
+}  // namespace slamsph::fluid

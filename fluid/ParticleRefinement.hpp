@@ -1,0 +1,56 @@
+#pragma once
+/// @file ParticleRefinement.hpp
+/// Particle splitting and merging so that each particle's smoothing length follows a target
+/// field (RefinementField.hpp): adaptive particle refinement in the manner of Feldman & Bonet
+/// (2007) and Vacondio et al. (2013), without the parent/child buffers of Chiron et al. (2018).
+
+#include <cstddef>
+#include <span>
+
+#include "fluid/ParticleSet.hpp"
+#include "fluid/WallSet.hpp"
+
+namespace slamsph::fluid {
+
+/// When a particle splits or merges, and how far from walls the result must be.
+struct RefinementParams {
+  double split_above = 1.5;  ///< split a particle whose h exceeds this times its target h [-]
+  double merge_below = 0.6;  ///< merge two particles whose h are below this times the target [-]
+  double h_over_dx = 1.23;   ///< h/Δx, the spacing a particle's h stands for [-]
+  /// A child or a merged particle must lie at least this many of its own Δx from every wall
+  /// and hull, else the operation is not done (a particle never starts inside a hull) [-].
+  double wall_clearance = 0.5;
+};
+
+/// What one pass did.
+struct RefinementStats {
+  std::size_t splits = 0;  ///< particles split, each into four
+  std::size_t merges = 0;  ///< pairs merged, each into one
+};
+
+/// One pass over the fluid rows of `ps`. When it splits or merges, the ghost rows are dropped and
+/// the rows renumbered (rebuild ghosts and neighbours after); otherwise `ps` is left as it was.
+///
+/// - **Split** (Feldman & Bonet 2007, square pattern): a row with h > split_above·target_h[i]
+///   becomes four children at (±Δx/4, ±Δx/4) about it (Δx = h/h_over_dx, the world axes), each
+///   with a quarter of the mass, half the smoothing length and the parent's velocity and
+///   density: the children fill the parent's cell on the lattice of half the spacing. Mass,
+///   linear momentum and angular momentum about any point are kept exactly up to round-off
+///   (the children's mass-weighted centre is the parent). Repeated until the children are
+///   within the bound.
+/// - **Merge** (Vacondio et al. 2013, pairs): rows with h < merge_below·target_h[i] and
+///   `may_merge[i]` (the caller keeps free-surface rows out) are paired, in row order, each with
+///   its nearest unpaired candidate within 1.5·Δx whose h is within a factor 1.25; a pair
+///   becomes one particle at the mass-weighted centre with the summed mass, the mass-weighted
+///   velocity (linear momentum kept), the density m/(m_a/ρ_a + m_b/ρ_b) (volume kept) and
+///   h = √(h_a² + h_b²). The pair's spin about its centre, m_a·m_b/(m_a + m_b)·r_ab × v_ab,
+///   is lost: angular momentum is not kept by a merge.
+///
+/// New rows take identifiers above every present one; a child keeps its parent's, a merged
+/// particle the smaller of its pair's. The pass is sequential in row order, so it does not
+/// depend on the thread count.
+RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_h,
+                                std::span<const char> may_merge, const WallSet& walls,
+                                const RefinementParams& params);
+
+}  // namespace slamsph::fluid

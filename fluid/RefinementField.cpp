@@ -1,0 +1,39 @@
+#include "fluid/RefinementField.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace slamsph::fluid {
+
+RefinementField::RefinementField(std::vector<RefinementZone> zones, double h_max, double growth,
+                                 double h_over_dx)
+    : zones_(std::move(zones)), h_max_(h_max), slope_((growth - 1.0) * h_over_dx) {
+  if (!(h_max > 0.0) || !(growth > 1.0) || !(h_over_dx > 0.0)) {
+    throw std::invalid_argument("refinement field: h_max > 0, growth > 1 and h/dx > 0 expected");
+  }
+  for (const RefinementZone& z : zones_) {
+    const bool sized = z.kind == RefinementZone::Kind::Disc ? z.radius_m >= 0.0
+                                                            : z.band_m >= 0.0 && z.hull >= 0;
+    if (!(z.h_m > 0.0) || !sized) {
+      throw std::invalid_argument("refinement zone: h > 0 and a size >= 0 (a band: a hull) expected");
+    }
+  }
+}
+
+double RefinementField::targetH(double x, double y, double t, const WallSet& walls) const {
+  double h = h_max_;
+  for (const RefinementZone& z : zones_) {
+    double dist = 0.0;
+    if (z.kind == RefinementZone::Kind::Disc) {
+      const double cx = z.x_m + z.vx_ms * t, cy = z.y_m + z.vy_ms * t;
+      dist = std::max(0.0, std::hypot(x - cx, y - cy) - z.radius_m);
+    } else {
+      dist = std::max(0.0, walls.hullDistance(z.hull, x, y) - z.band_m);
+    }
+    h = std::min(h, z.h_m + slope_ * dist);
+  }
+  return h;
+}
+
+}  // namespace slamsph::fluid

@@ -1,0 +1,185 @@
+/// Adaptive particle refinement: the target-h field grades as the paper's layout does and
+/// follows moving zones and hulls; a split and a merge keep mass and linear momentum to
+/// round-off (a split also angular momentum), children fill their parent's cell, nothing is
+/// placed inside a hull or across a wall, and identifiers stay unique.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "fluid/ParticleRefinement.hpp"
+#include "fluid/RefinementField.hpp"
+
+using namespace slamsph::fluid;
+using slamsph::bodies::Vec2;
+
+namespace {
+
+constexpr double kH = 0.02;
+constexpr double kDx = kH / 1.23;
+
+/// n × n particles at spacing Δx from (x0, y0), random velocities (seeded).
+ParticleSet block(int n, double x0, double y0, double h, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double dx = h / 1.23;
+  ParticleSet ps;
+  std::int64_t id = 0;
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      ps.addFluid(x0 + (a + 0.5) * dx, y0 + (b + 0.5) * dx, u(rng), u(rng), 1000.0 + 5.0 * u(rng),
+                  h, 1000.0 * dx * dx, id++);
+    }
+  }
+  return ps;
+}
+
+struct Totals {
+  double m = 0, px = 0, py = 0, lz = 0, volume = 0;
+};
+Totals totals(const ParticleSet& ps) {
+  Totals t;
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+    t.m += ps.m[i];
+    t.px += ps.m[i] * ps.vx[i];
+    t.py += ps.m[i] * ps.vy[i];
+    t.lz += ps.m[i] * (ps.x[i] * ps.vy[i] - ps.y[i] * ps.vx[i]);
+    t.volume += ps.m[i] / ps.rho[i];
+  }
+  return t;
+}
+double scaleOfMomentum(const ParticleSet& ps) {
+  double s = 0;
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i)
+    s += ps.m[i] * (std::abs(ps.vx[i]) + std::abs(ps.vy[i]));
+  return s;
+}
+
+}  // namespace
+
+TEST(RefinementField, GradesLikeTheLayoutAndFollowsItsZones) {
+  RefinementZone disc;
+  disc.h_m = 0.002;
+  disc.radius_m = 0.1;
+  disc.vx_ms = 2.0;
+  const RefinementField f({disc}, 0.02, 1.03, 1.23);
+  const WallSet none;
+  EXPECT_DOUBLE_EQ(f.targetH(0.05, 0.0, 0.0, none), 0.002);  // inside the disc
+  // Outside: h + s·d with s = (g − 1)·h/Δx, i.e. h_{i+1} = 1.03·h_i from ring to ring.
+  const double h1 = f.targetH(0.1 + 0.002 / 1.23, 0.0, 0.0, none);
+  EXPECT_NEAR(h1 / 0.002, 1.03, 1e-12);
+  EXPECT_DOUBLE_EQ(f.targetH(5.0, 0.0, 0.0, none), 0.02);  // capped at the coarsest h
+  // The disc travels: at t = 1 s its centre is at x = 2 m.
+  EXPECT_DOUBLE_EQ(f.targetH(2.05, 0.0, 1.0, none), 0.002);
+  EXPECT_GT(f.targetH(0.05, 0.0, 1.0, none), 0.002);
+
+  WallSet walls;  // a band of 0.05 m about a square hull of half-side 0.1 m at (1, 0)
+  const int k = walls.addHull({{-0.1, -0.1}, {0.1, -0.1}, {0.1, 0.1}, {-0.1, 0.1}},
+                              {{1.0, 0.0, 0.0}, {0.0, 0.0, 0.0}});
+  RefinementZone band;
+  band.kind = RefinementZone::Kind::HullBand;
+  band.hull = k;
+  band.h_m = 0.004;
+  band.band_m = 0.05;
+  const RefinementField fb({band}, 0.02, 1.03, 1.23);
+  EXPECT_DOUBLE_EQ(fb.targetH(1.14, 0.0, 0.0, walls), 0.004);  // 0.04 m off the face
+  EXPECT_NEAR(fb.targetH(1.25, 0.0, 0.0, walls), 0.004 + 0.03 * 1.23 * 0.1, 1e-12);
+  walls.setHullMotion(k, {{3.0, 0.0, 0.0}, {0.0, 0.0, 0.0}});  // the band goes with the hull
+  EXPECT_DOUBLE_EQ(fb.targetH(3.14, 0.0, 0.0, walls), 0.004);
+}
+
+TEST(ParticleRefinement, SplitKeepsMassMomentumAndSpinAndFillsTheParentsCell) {
+  ParticleSet ps = block(10, 0.0, 0.0, kH, 1);
+  const Totals before = totals(ps);
+  const std::size_t n = ps.fluidCount();
+  // Target h/4: every particle splits twice, into 16.
+  const std::vector<double> target(n, 0.25 * kH);
+  const std::vector<char> no_merge(n, 0);
+  const WallSet none;
+  const RefinementStats st = refineParticles(ps, target, no_merge, none, RefinementParams{});
+  ASSERT_EQ(ps.fluidCount(), 16 * n);
+  EXPECT_EQ(st.splits, 5 * n);  // one split of the parent, four of its children
+  EXPECT_EQ(st.merges, 0u);
+  const Totals after = totals(ps);
+  const double scale = scaleOfMomentum(ps);
+  EXPECT_NEAR(after.m, before.m, 1e-13 * before.m);  // round-off of the sum order only
+  EXPECT_NEAR(after.px, before.px, 1e-13 * scale);
+  EXPECT_NEAR(after.py, before.py, 1e-13 * scale);
+  EXPECT_NEAR(after.lz, before.lz, 1e-12 * scale);  // the children's centre is the parent
+  EXPECT_NEAR(after.volume, before.volume, 1e-13 * before.volume);
+  // The children lie on the lattice of a quarter of the spacing: every pair of children is at
+  // least that far apart, and the smallest h is a quarter.
+  double d_min = 1e9;
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+    EXPECT_DOUBLE_EQ(ps.h[i], 0.25 * kH);
+    for (std::size_t j = i + 1; j < ps.fluidCount(); ++j)
+      d_min = std::min(d_min, std::hypot(ps.x[i] - ps.x[j], ps.y[i] - ps.y[j]));
+  }
+  EXPECT_NEAR(d_min, 0.25 * kDx, 1e-12);
+  std::set<std::int64_t> ids(ps.id.begin(), ps.id.end());
+  EXPECT_EQ(ids.size(), ps.fluidCount());
+}
+
+TEST(ParticleRefinement, MergeKeepsMassMomentumAndVolume) {
+  ParticleSet ps = block(12, 0.0, 0.0, kH, 2);
+  const Totals before = totals(ps);
+  const std::size_t n = ps.fluidCount();
+  const std::vector<double> target(n, 4.0 * kH);  // every particle is far too fine
+  const std::vector<char> may(n, 1);
+  const RefinementStats st = refineParticles(ps, target, may, WallSet{}, RefinementParams{});
+  // On a square lattice every particle finds a partner: half as many rows.
+  EXPECT_EQ(st.merges, n / 2);
+  EXPECT_EQ(ps.fluidCount(), n / 2);
+  const Totals after = totals(ps);
+  const double scale = scaleOfMomentum(ps);
+  EXPECT_NEAR(after.m, before.m, 1e-13 * before.m);
+  EXPECT_NEAR(after.px, before.px, 1e-13 * scale);
+  EXPECT_NEAR(after.py, before.py, 1e-13 * scale);
+  EXPECT_NEAR(after.volume, before.volume, 1e-13 * before.volume);
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i)
+    EXPECT_NEAR(ps.h[i], std::sqrt(2.0) * kH, 1e-15);  // twice the area per particle
+  std::set<std::int64_t> ids(ps.id.begin(), ps.id.end());
+  EXPECT_EQ(ids.size(), ps.fluidCount());
+  // Rows flagged as not mergeable (a free surface) stay as they are.
+  ParticleSet kept = block(6, 0.0, 0.0, kH, 3);
+  const std::vector<char> none(kept.fluidCount(), 0);
+  const std::vector<double> t2(kept.fluidCount(), 4.0 * kH);
+  EXPECT_EQ(refineParticles(kept, t2, none, WallSet{}, RefinementParams{}).merges, 0u);
+  EXPECT_EQ(kept.fluidCount(), 36u);
+}
+
+TEST(ParticleRefinement, PutsNothingInsideAHullOrBehindAWall) {
+  // Coarse particles around a square hull and next to a tank floor, split towards h/8.
+  WallSet walls = WallSet::rectangularTank(1.0, 1.0);
+  const int k = walls.addHull({{-0.05, -0.05}, {0.05, -0.05}, {0.05, 0.05}, {-0.05, 0.05}},
+                              {{0.5, 0.3, 0.3}, {0.0, 0.0, 0.0}});
+  ParticleSet ps;
+  std::int64_t id = 0;
+  for (int a = 0; a < 60; ++a) {
+    for (int b = 0; b < 30; ++b) {
+      const double x = (a + 0.5) * kDx, y = (b + 0.5) * kDx;
+      if (walls.hullDistance(k, x, y) > 0.5 * kDx) ps.addFluid(x, y, 0, 0, 1000, kH, 1000 * kDx * kDx, id++);
+    }
+  }
+  const std::vector<double> target(ps.fluidCount(), kH / 8.0);
+  const std::vector<char> no(ps.fluidCount(), 0);
+  const RefinementParams prm;
+  const RefinementStats st = refineParticles(ps, target, no, walls, prm);
+  EXPECT_GT(st.splits, 1000u);
+  std::size_t left_coarse = 0;
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+    const double dx = ps.h[i] / prm.h_over_dx;
+    EXPECT_GT(walls.hullDistance(k, ps.x[i], ps.y[i]), 0.0) << "a particle inside the hull";
+    EXPECT_GT(ps.y[i], 0.0) << "a particle below the floor";
+    EXPECT_GT(ps.x[i], 0.0) << "a particle behind the left wall";
+    // Each row is at least wall_clearance of its own Δx clear of every wall, or it is a
+    // parent that kept its size because its children would not have been.
+    if (ps.h[i] > 0.5 * kH) ++left_coarse;
+    EXPECT_FALSE(walls.mayCross(ps.x[i], ps.y[i], 0.5 * prm.wall_clearance * dx) && ps.h[i] < kH)
+        << "a child too near a wall at (" << ps.x[i] << ", " << ps.y[i] << ")";
+  }
+  EXPECT_GT(left_coarse, 0u);  // the first row along the walls stays coarse
+}
