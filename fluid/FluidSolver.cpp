@@ -21,6 +21,7 @@ FluidSolver::FluidSolver(const FluidParams& prm, ParticleSet particles, WallSet 
     for (std::size_t i = 0; prm_.refinement_h_max <= 0.0 && i < ps_.fluidCount(); ++i)
       h_max = std::max(h_max, ps_.h[i]);
     prm_.refinement.h_over_dx = prm_.h_over_dx;
+    prm_.refinement.rho0 = prm_.eos.rho0;
     refinement_.emplace(prm_.refinement_zones, h_max, prm_.refinement_growth, prm_.h_over_dx);
   }
   updatePressure();
@@ -245,7 +246,8 @@ bool FluidSolver::refine(double t, long step) {
   std::vector<char> may_merge(n, 0);
   bool any = false;
   for (std::size_t i = 0; i < n && !any; ++i)
-    any = ps_.h[i] < prm_.refinement.merge_below * target[i];
+    any = prm_.h_over_dx * std::sqrt(ps_.m[i] / prm_.eos.rho0) <
+          prm_.refinement.merge_below * target[i];
   if (any) {  // the kernel sums (one pair pass) only when some row may merge
     const std::vector<double> sum = shepardSums();
     for (std::size_t i = 0; i < n; ++i)
@@ -254,8 +256,8 @@ bool FluidSolver::refine(double t, long step) {
   const RefinementStats st = refineParticles(ps_, target, may_merge, walls_, prm_.refinement);
   counters_.splits += st.splits;
   counters_.merges += st.merges;
-  if (st.splits == 0 && st.merges == 0) return false;
-  force_rebuild_ = true;
+  if (st.splits == 0 && st.merges == 0 && st.resized == 0) return false;
+  force_rebuild_ = true;  // new rows, or new supports
   return true;
 }
 

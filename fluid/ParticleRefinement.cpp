@@ -15,10 +15,15 @@ namespace {
 struct Row {
   double x, y, vx, vy, rho, h, m;
   std::int64_t id;
+  double target;  // target h at the row's place before the pass [m]
 };
 
-Row rowOf(const ParticleSet& ps, std::size_t i) {
-  return {ps.x[i], ps.y[i], ps.vx[i], ps.vy[i], ps.rho[i], ps.h[i], ps.m[i], ps.id[i]};
+Row rowOf(const ParticleSet& ps, std::size_t i, double target) {
+  return {ps.x[i], ps.y[i], ps.vx[i], ps.vy[i], ps.rho[i], ps.h[i], ps.m[i], ps.id[i], target};
+}
+
+double naturalH(double m, const RefinementParams& prm) {
+  return prm.h_over_dx * std::sqrt(m / prm.rho0);
 }
 
 bool clearOfWalls(const WallSet& walls, double x, double y, double margin) {
@@ -27,13 +32,14 @@ bool clearOfWalls(const WallSet& walls, double x, double y, double margin) {
 
 /// Splits `r` into four until each child is within split_above of `target`, appending to out.
 /// Returns the number of splits made.
-std::size_t splitInto(const Row& r, double target, const WallSet& walls,
-                      const RefinementParams& prm, std::int64_t& next_id, std::vector<Row>& out) {
-  if (!(r.h > prm.split_above * target)) {
+std::size_t splitInto(const Row& r, const WallSet& walls, const RefinementParams& prm,
+                      std::int64_t& next_id, std::vector<Row>& out) {
+  const double hn = naturalH(r.m, prm);
+  if (!(hn > prm.split_above * r.target)) {
     out.push_back(r);
     return 0;
   }
-  const double dx = r.h / prm.h_over_dx, q = 0.25 * dx;
+  const double dx = hn / prm.h_over_dx, q = 0.25 * dx;
   const double ox[4] = {-q, q, -q, q}, oy[4] = {-q, -q, q, q};
   const double margin = prm.wall_clearance * 0.5 * dx;  // the children's own Δx is dx/2
   for (int c = 0; c < 4; ++c) {
@@ -48,9 +54,8 @@ std::size_t splitInto(const Row& r, double target, const WallSet& walls,
     child.x = r.x + ox[c];
     child.y = r.y + oy[c];
     child.m = 0.25 * r.m;  // exact in binary: four children sum to the parent's mass
-    child.h = 0.5 * r.h;
     child.id = c == 0 ? r.id : next_id++;
-    splits += splitInto(child, target, walls, prm, next_id, out);
+    splits += splitInto(child, walls, prm, next_id, out);
   }
   return splits;
 }
@@ -62,11 +67,12 @@ std::int64_t cellKey(double x, double y, double size) {
 }
 
 /// Pairs the merge candidates: partner[k] = index (into `cand`) of k's partner, or −1.
-std::vector<std::ptrdiff_t> pairCandidates(const ParticleSet& ps, const std::vector<std::size_t>& cand,
+std::vector<std::ptrdiff_t> pairCandidates(const ParticleSet& ps,
+                                           const std::vector<std::size_t>& cand,
                                            const RefinementParams& prm) {
   double size = 0.0;
   for (const std::size_t i : cand)
-    size = std::max(size, 1.5 * ps.h[i] / prm.h_over_dx);
+    size = std::max(size, 1.5 * naturalH(ps.m[i], prm) / prm.h_over_dx);
   std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
   for (std::size_t k = 0; k < cand.size(); ++k)
     cells[cellKey(ps.x[cand[k]], ps.y[cand[k]], size)].push_back(k);
@@ -74,7 +80,7 @@ std::vector<std::ptrdiff_t> pairCandidates(const ParticleSet& ps, const std::vec
   for (std::size_t k = 0; k < cand.size(); ++k) {
     if (partner[k] >= 0) continue;
     const std::size_t i = cand[k];
-    const double reach = 1.5 * ps.h[i] / prm.h_over_dx;
+    const double reach = 1.5 * naturalH(ps.m[i], prm) / prm.h_over_dx;
     double best = reach * reach;
     std::ptrdiff_t best_k = -1;
     for (int dy = -1; dy <= 1; ++dy) {
@@ -84,10 +90,10 @@ std::vector<std::ptrdiff_t> pairCandidates(const ParticleSet& ps, const std::vec
         for (const std::size_t l : it->second) {
           if (l == k || partner[l] >= 0) continue;
           const std::size_t j = cand[l];
-          const double ratio = ps.h[j] / ps.h[i];
-          if (ratio > 1.25 || ratio < 0.8) continue;
-          const double d2 = (ps.x[j] - ps.x[i]) * (ps.x[j] - ps.x[i]) +
-                            (ps.y[j] - ps.y[i]) * (ps.y[j] - ps.y[i]);
+          const double ratio = ps.m[j] / ps.m[i];
+          if (ratio > 1.5 || ratio < 1.0 / 1.5) continue;
+          const double d2 =
+              (ps.x[j] - ps.x[i]) * (ps.x[j] - ps.x[i]) + (ps.y[j] - ps.y[i]) * (ps.y[j] - ps.y[i]);
           // Nearest first; at equal distance the lower index, so the choice is reproducible.
           if (d2 < best || (d2 == best && best_k >= 0 && static_cast<std::ptrdiff_t>(l) < best_k)) {
             best = d2;
@@ -119,7 +125,7 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
 
   std::vector<std::size_t> cand;
   for (std::size_t i = 0; i < n; ++i) {
-    if (may_merge[i] && ps.h[i] < prm.merge_below * target_h[i]) cand.push_back(i);
+    if (may_merge[i] && naturalH(ps.m[i], prm) < prm.merge_below * target_h[i]) cand.push_back(i);
   }
   const std::vector<std::ptrdiff_t> partner = pairCandidates(ps, cand, prm);
   // other[i]: for the first row of a pair, the other row; −2 for the second (dropped).
@@ -131,8 +137,7 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
     const double m = ps.m[a] + ps.m[b];
     const double x = (ps.m[a] * ps.x[a] + ps.m[b] * ps.x[b]) / m;
     const double y = (ps.m[a] * ps.y[a] + ps.m[b] * ps.y[b]) / m;
-    const double h = std::sqrt(ps.h[a] * ps.h[a] + ps.h[b] * ps.h[b]);
-    if (!clearOfWalls(walls, x, y, prm.wall_clearance * h / prm.h_over_dx)) continue;
+    if (!clearOfWalls(walls, x, y, prm.wall_clearance * naturalH(m, prm) / prm.h_over_dx)) continue;
     other[a] = static_cast<std::ptrdiff_t>(b);
     other[b] = -2;
   }
@@ -143,7 +148,7 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
     if (other[i] == -2) continue;
     if (other[i] >= 0) {
       const std::size_t b = static_cast<std::size_t>(other[i]);
-      const Row ra = rowOf(ps, i), rb = rowOf(ps, b);
+      const Row ra = rowOf(ps, i, target_h[i]), rb = rowOf(ps, b, target_h[b]);
       Row r;
       r.m = ra.m + rb.m;
       r.x = (ra.m * ra.x + rb.m * rb.x) / r.m;
@@ -151,15 +156,26 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
       r.vx = (ra.m * ra.vx + rb.m * rb.vx) / r.m;
       r.vy = (ra.m * ra.vy + rb.m * rb.vy) / r.m;
       r.rho = r.m / (ra.m / ra.rho + rb.m / rb.rho);
-      r.h = std::sqrt(ra.h * ra.h + rb.h * rb.h);
+      r.h = 0.0;  // set below
       r.id = std::min(ra.id, rb.id);
+      r.target = 0.5 * (ra.target + rb.target);
       out.push_back(r);
       ++st.merges;
       continue;
     }
-    st.splits += splitInto(rowOf(ps, i), target_h[i], walls, prm, next_id, out);
+    st.splits += splitInto(rowOf(ps, i, target_h[i]), walls, prm, next_id, out);
   }
-  if (st.splits == 0 && st.merges == 0) return st;  // ps untouched, ghost rows included
+  for (Row& r : out) {
+    const double hn = naturalH(r.m, prm);
+    const double h = std::clamp(r.target, hn, prm.stretch * hn);
+    st.resized += h != r.h ? 1 : 0;
+    r.h = h;
+  }
+  if (st.splits == 0 && st.merges == 0) {  // the same rows: only h may change
+    for (std::size_t i = 0; i < n; ++i)
+      ps.h[i] = out[i].h;
+    return st;
+  }
   ParticleSet next;
   for (const Row& r : out)
     next.addFluid(r.x, r.y, r.vx, r.vy, r.rho, r.h, r.m, r.id);

@@ -14,9 +14,18 @@ namespace slamsph::fluid {
 
 /// When a particle splits or merges, and how far from walls the result must be.
 struct RefinementParams {
-  double split_above = 1.5;  ///< split a particle whose h exceeds this times its target h [-]
-  double merge_below = 0.6;  ///< merge two particles whose h are below this times the target [-]
-  double h_over_dx = 1.23;   ///< h/Δx, the spacing a particle's h stands for [-]
+  /// Split a particle whose natural h, h_n = (h/Δx)·√(m/ρ0), exceeds this times its target [-].
+  double split_above = 1.5;
+  /// Merge two particles whose natural h are below this times their target [-]. Above 1/√2, so
+  /// that a pair merged once (√2 times the natural h of its members) merges again where the
+  /// target allows; with the defaults a split's children (h_n/2 > 0.75·target) do not merge at
+  /// once, nor does a merged particle (√2·h_n < 1.05·target) split at once.
+  double merge_below = 0.74;
+  /// A particle's h is its target, kept within [h_n, stretch·h_n]: h varies as smoothly as
+  /// the target does, while the mass (hence h_n) changes by the factors of a split or merge [-].
+  double stretch = 1.0 / 0.74;
+  double h_over_dx = 1.23;  ///< h/Δx of a particle at its natural h [-]
+  double rho0 = 1000.0;     ///< reference density, for the natural h [kg/m³]
   /// A child or a merged particle must lie at least this many of its own Δx from every wall
   /// and hull, else the operation is not done (a particle never starts inside a hull) [-].
   double wall_clearance = 0.5;
@@ -24,27 +33,31 @@ struct RefinementParams {
 
 /// What one pass did.
 struct RefinementStats {
-  std::size_t splits = 0;  ///< particles split, each into four
-  std::size_t merges = 0;  ///< pairs merged, each into one
+  std::size_t splits = 0;   ///< particles split, each into four
+  std::size_t merges = 0;   ///< pairs merged, each into one
+  std::size_t resized = 0;  ///< rows whose h changed (towards the target)
 };
 
 /// One pass over the fluid rows of `ps`. When it splits or merges, the ghost rows are dropped and
-/// the rows renumbered (rebuild ghosts and neighbours after); otherwise `ps` is left as it was.
+/// the rows renumbered (rebuild ghosts and neighbours after); when it only changes some h, the
+/// rows stay (rebuild the neighbours: the supports changed); otherwise `ps` is left as it was.
 ///
-/// - **Split** (Feldman & Bonet 2007, square pattern): a row with h > split_above·target_h[i]
-///   becomes four children at (±Δx/4, ±Δx/4) about it (Δx = h/h_over_dx, the world axes), each
-///   with a quarter of the mass, half the smoothing length and the parent's velocity and
+/// - **Split** (Feldman & Bonet 2007, square pattern): a row with h_n > split_above·target_h[i]
+///   becomes four children at (±Δx/4, ±Δx/4) about it (Δx = h_n/h_over_dx, the world axes),
+///   each with a quarter of the mass, half the natural h and the parent's velocity and
 ///   density: the children fill the parent's cell on the lattice of half the spacing. Mass,
 ///   linear momentum and angular momentum about any point are kept exactly up to round-off
 ///   (the children's mass-weighted centre is the parent). Repeated until the children are
 ///   within the bound.
-/// - **Merge** (Vacondio et al. 2013, pairs): rows with h < merge_below·target_h[i] and
+/// - **Merge** (Vacondio et al. 2013, pairs): rows with h_n < merge_below·target_h[i] and
 ///   `may_merge[i]` (the caller keeps free-surface rows out) are paired, in row order, each with
-///   its nearest unpaired candidate within 1.5·Δx whose h is within a factor 1.25; a pair
+///   its nearest unpaired candidate within 1.5·Δx whose mass is within a factor 1.5; a pair
 ///   becomes one particle at the mass-weighted centre with the summed mass, the mass-weighted
-///   velocity (linear momentum kept), the density m/(m_a/ρ_a + m_b/ρ_b) (volume kept) and
-///   h = √(h_a² + h_b²). The pair's spin about its centre, m_a·m_b/(m_a + m_b)·r_ab × v_ab,
-///   is lost: angular momentum is not kept by a merge.
+///   velocity (linear momentum kept) and the density m/(m_a/ρ_a + m_b/ρ_b) (volume kept). The
+///   pair's spin about its centre, m_a·m_b/(m_a + m_b)·r_ab × v_ab, is lost: angular
+///   momentum is not kept by a merge.
+/// - **Smoothing length**: every row then takes h = clamp(target, h_n, stretch·h_n), with the
+///   target at its parent's place for a child and the pair's mean for a merged particle.
 ///
 /// New rows take identifiers above every present one; a child keeps its parent's, a merged
 /// particle the smaller of its pair's. The pass is sequential in row order, so it does not

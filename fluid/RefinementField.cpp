@@ -13,10 +13,11 @@ RefinementField::RefinementField(std::vector<RefinementZone> zones, double h_max
     throw std::invalid_argument("refinement field: h_max > 0, growth > 1 and h/dx > 0 expected");
   }
   for (const RefinementZone& z : zones_) {
-    const bool sized = z.kind == RefinementZone::Kind::Disc ? z.radius_m >= 0.0
-                                                            : z.band_m >= 0.0 && z.hull >= 0;
+    const bool sized =
+        z.kind == RefinementZone::Kind::Disc ? z.radius_m >= 0.0 : z.band_m >= 0.0 && z.hull >= 0;
     if (!(z.h_m > 0.0) || !sized) {
-      throw std::invalid_argument("refinement zone: h > 0 and a size >= 0 (a band: a hull) expected");
+      throw std::invalid_argument(
+          "refinement zone: h > 0 and a size >= 0 (a band: a hull) expected");
     }
   }
 }

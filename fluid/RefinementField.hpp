@@ -35,8 +35,7 @@ struct RefinementZone {
 class RefinementField {
  public:
   /// Zones, the coarsest h anywhere [m], the growth g per ring and h/Δx.
-  RefinementField(std::vector<RefinementZone> zones, double h_max, double growth,
-                  double h_over_dx);
+  RefinementField(std::vector<RefinementZone> zones, double h_max, double growth, double h_over_dx);
   /// Target h at (x, y) at time t [m]; `walls` places the hull bands.
   double targetH(double x, double y, double t, const WallSet& walls) const;
   /// The zones.

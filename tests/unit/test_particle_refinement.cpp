@@ -1,7 +1,8 @@
 /// Adaptive particle refinement: the target-h field grades as the paper's layout does and
 /// follows moving zones and hulls; a split and a merge keep mass and linear momentum to
 /// round-off (a split also angular momentum), children fill their parent's cell, nothing is
-/// placed inside a hull or across a wall, and identifiers stay unique.
+/// placed inside a hull or across a wall, identifiers stay unique, and h follows the target
+/// within the bounds of each particle's mass.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -139,8 +140,11 @@ TEST(ParticleRefinement, MergeKeepsMassMomentumAndVolume) {
   EXPECT_NEAR(after.px, before.px, 1e-13 * scale);
   EXPECT_NEAR(after.py, before.py, 1e-13 * scale);
   EXPECT_NEAR(after.volume, before.volume, 1e-13 * before.volume);
+  // Twice the area per particle: a natural h of √2·h, stretched towards the coarser target
+  // as far as the bound allows.
+  const RefinementParams prm;
   for (std::size_t i = 0; i < ps.fluidCount(); ++i)
-    EXPECT_NEAR(ps.h[i], std::sqrt(2.0) * kH, 1e-15);  // twice the area per particle
+    EXPECT_NEAR(ps.h[i], prm.stretch * std::sqrt(2.0) * kH, 1e-15);
   std::set<std::int64_t> ids(ps.id.begin(), ps.id.end());
   EXPECT_EQ(ids.size(), ps.fluidCount());
   // Rows flagged as not mergeable (a free surface) stay as they are.
@@ -161,7 +165,8 @@ TEST(ParticleRefinement, PutsNothingInsideAHullOrBehindAWall) {
   for (int a = 0; a < 60; ++a) {
     for (int b = 0; b < 30; ++b) {
       const double x = (a + 0.5) * kDx, y = (b + 0.5) * kDx;
-      if (walls.hullDistance(k, x, y) > 0.5 * kDx) ps.addFluid(x, y, 0, 0, 1000, kH, 1000 * kDx * kDx, id++);
+      if (walls.hullDistance(k, x, y) > 0.5 * kDx)
+        ps.addFluid(x, y, 0, 0, 1000, kH, 1000 * kDx * kDx, id++);
     }
   }
   const std::vector<double> target(ps.fluidCount(), kH / 8.0);
@@ -182,4 +187,20 @@ TEST(ParticleRefinement, PutsNothingInsideAHullOrBehindAWall) {
         << "a child too near a wall at (" << ps.x[i] << ", " << ps.y[i] << ")";
   }
   EXPECT_GT(left_coarse, 0u);  // the first row along the walls stays coarse
+}
+
+TEST(ParticleRefinement, SmoothingLengthFollowsTheTargetWithinItsBounds) {
+  ParticleSet ps = block(4, 0.0, 0.0, kH, 4);
+  const std::size_t n = ps.fluidCount();
+  const RefinementParams prm;
+  std::vector<double> target(n);
+  for (std::size_t i = 0; i < n; ++i)
+    target[i] = kH * (1.0 + 0.03 * static_cast<double>(i));  // 1 to 1.45 h: neither split nor merge
+  const std::vector<char> no(n, 0);
+  const RefinementStats st = refineParticles(ps, target, no, WallSet{}, prm);
+  EXPECT_EQ(st.splits + st.merges, 0u);
+  EXPECT_EQ(ps.fluidCount(), n);
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_DOUBLE_EQ(ps.h[i], std::min(target[i], prm.stretch * kH)) << i;
+  EXPECT_GT(st.resized, 0u);
 }
