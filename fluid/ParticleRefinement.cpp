@@ -131,13 +131,45 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
   // other[i]: for the first row of a pair, the other row; −2 for the second (dropped).
   std::vector<std::ptrdiff_t> other(n, -1);
   RefinementStats st;
+  // A merged particle must not land on another one: two pairs that cross (the diagonals of a
+  // square of four) would put theirs on one spot, and a pair that straddles a third particle
+  // would put it on that one. So a merge whose centre lies within half its spacing of another
+  // row (other than the pair) or of a merged centre accepted before is not done.
+  std::unordered_map<std::int64_t, std::vector<std::pair<double, double>>> centres;
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> rows;
+  double cell = 0.0;
+  for (const std::size_t i : cand)
+    cell = std::max(cell, naturalH(2.0 * ps.m[i], prm) / prm.h_over_dx);
+  if (!cand.empty()) {
+    for (std::size_t i = 0; i < n; ++i)
+      rows[cellKey(ps.x[i], ps.y[i], cell)].push_back(i);
+  }
   for (std::size_t k = 0; k < cand.size(); ++k) {
     if (partner[k] < 0 || static_cast<std::size_t>(partner[k]) < k) continue;
     const std::size_t a = cand[k], b = cand[static_cast<std::size_t>(partner[k])];
     const double m = ps.m[a] + ps.m[b];
     const double x = (ps.m[a] * ps.x[a] + ps.m[b] * ps.x[b]) / m;
     const double y = (ps.m[a] * ps.y[a] + ps.m[b] * ps.y[b]) / m;
-    if (!clearOfWalls(walls, x, y, prm.wall_clearance * naturalH(m, prm) / prm.h_over_dx)) continue;
+    const double dx = naturalH(m, prm) / prm.h_over_dx;
+    if (!clearOfWalls(walls, x, y, prm.wall_clearance * dx)) continue;
+    bool crowded = false;
+    for (int cy = -1; cy <= 1 && !crowded; ++cy) {
+      for (int cx = -1; cx <= 1 && !crowded; ++cx) {
+        const std::int64_t key = cellKey(x + cx * cell, y + cy * cell, cell);
+        if (const auto it = centres.find(key); it != centres.end()) {
+          for (const auto& [ox, oy] : it->second)
+            crowded = crowded || std::hypot(ox - x, oy - y) < 0.5 * dx;
+        }
+        if (const auto it = rows.find(key); it != rows.end()) {
+          for (const std::size_t j : it->second) {
+            crowded =
+                crowded || (j != a && j != b && std::hypot(ps.x[j] - x, ps.y[j] - y) < 0.5 * dx);
+          }
+        }
+      }
+    }
+    if (crowded) continue;
+    centres[cellKey(x, y, cell)].emplace_back(x, y);
     other[a] = static_cast<std::ptrdiff_t>(b);
     other[b] = -2;
   }

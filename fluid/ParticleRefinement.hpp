@@ -21,9 +21,11 @@ struct RefinementParams {
   /// target allows; with the defaults a split's children (h_n/2 > 0.75·target) do not merge at
   /// once, nor does a merged particle (√2·h_n < 1.05·target) split at once.
   double merge_below = 0.74;
-  /// A particle's h is its target, kept within [h_n, stretch·h_n]: h varies as smoothly as
-  /// the target does, while the mass (hence h_n) changes by the factors of a split or merge [-].
-  double stretch = 1.0 / 0.74;
+  /// A particle's h is its target, kept within [h_n, stretch·h_n]: h follows the target
+  /// between the steps of h_n a split or merge makes. Kept small: at h/Δx above about 1.5 the
+  /// cubic spline lets particles pair (in the basin test, pairs 0.005 h apart at a stretch of
+  /// 1.43, none closer than 0.1 h at 1.1) [-].
+  double stretch = 1.1;
   double h_over_dx = 1.23;  ///< h/Δx of a particle at its natural h [-]
   double rho0 = 1000.0;     ///< reference density, for the natural h [kg/m³]
   /// A child or a merged particle must lie at least this many of its own Δx from every wall

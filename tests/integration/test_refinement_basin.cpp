@@ -111,13 +111,15 @@ TEST(RefinementBasin, SweepingZoneSplitsAndMergesKeepingMassAndMomentum) {
     vmax = std::max(vmax, std::hypot(p.vx[i], p.vy[i]));
     EXPECT_TRUE(p.x[i] > 0.0 && p.x[i] < kWidth && p.y[i] > 0.0) << "particle outside the tank";
     const double d = kDepth - p.y[i];
-    if (d > 3.0 * kDx) worst = std::max(worst, std::abs(p.p[i] - 1000.0 * kG * d) / (1000.0 * kG * d));
+    if (d > 3.0 * kDx)
+      worst = std::max(worst, std::abs(p.p[i] - 1000.0 * kG * d) / (1000.0 * kG * d));
   }
-  std::printf("splits %zu, merges %zu, %zu rows at the end (3 750 at the start); worst pass: "
-              "mass %.2e, momentum %.2e of sum m|v|; at rest? vmax/sqrt(gH) %.4f (bound 0.01), "
-              "worst pressure error %.3f (bound 0.02)\n",
-              r.counters.splits, r.counters.merges, p.fluidCount(), r.worst_pass_mass,
-              r.worst_pass_momentum, vmax / std::sqrt(kG * kDepth), worst);
+  std::printf(
+      "splits %zu, merges %zu, %zu rows at the end (3 750 at the start); worst pass: "
+      "mass %.2e, momentum %.2e of sum m|v|; at rest? vmax/sqrt(gH) %.4f (bound 0.01), "
+      "worst pressure error %.3f (bound 0.02)\n",
+      r.counters.splits, r.counters.merges, p.fluidCount(), r.worst_pass_mass,
+      r.worst_pass_momentum, vmax / std::sqrt(kG * kDepth), worst);
   EXPECT_GT(r.counters.splits, 1000u);  // thousands of operations as the zone crosses 2 m
   EXPECT_GT(r.counters.merges, 1000u);
   EXPECT_LT(r.worst_pass_mass, 1e-13);      // round-off of a sum over ~10⁴ rows

@@ -204,3 +204,24 @@ TEST(ParticleRefinement, SmoothingLengthFollowsTheTargetWithinItsBounds) {
     EXPECT_DOUBLE_EQ(ps.h[i], std::min(target[i], prm.stretch * kH)) << i;
   EXPECT_GT(st.resized, 0u);
 }
+
+TEST(ParticleRefinement, MergedParticleDoesNotLandOnAnother) {
+  // Two candidates 1.2 Δx apart with a third particle (a free-surface one, not a candidate)
+  // half-way between them: their merged centre would sit on it, so they stay as they are.
+  ParticleSet ps;
+  const double m = 1000.0 * kDx * kDx;
+  ps.addFluid(0.0, 0.0, 0, 0, 1000, kH, m, 0);
+  ps.addFluid(1.2 * kDx, 0.0, 0, 0, 1000, kH, m, 1);
+  ps.addFluid(0.6 * kDx, 0.0, 0, 0, 1000, kH, m, 2);
+  const std::vector<double> target(3, 4.0 * kH);
+  const std::vector<char> may{1, 1, 0};
+  EXPECT_EQ(refineParticles(ps, target, may, WallSet{}, RefinementParams{}).merges, 0u);
+  EXPECT_EQ(ps.fluidCount(), 3u);
+  // Without the third particle they merge.
+  ParticleSet two;
+  two.addFluid(0.0, 0.0, 0, 0, 1000, kH, m, 0);
+  two.addFluid(1.2 * kDx, 0.0, 0, 0, 1000, kH, m, 1);
+  const std::vector<char> both{1, 1};
+  EXPECT_EQ(refineParticles(two, {target.data(), 2}, both, WallSet{}, RefinementParams{}).merges,
+            1u);
+}
