@@ -60,11 +60,39 @@ std::size_t splitInto(const Row& r, const WallSet& walls, const RefinementParams
   return splits;
 }
 
-std::int64_t cellKey(double x, double y, double size) {
-  const auto ix = static_cast<std::int64_t>(std::floor(x / size));
-  const auto iy = static_cast<std::int64_t>(std::floor(y / size));
-  return ix * 73856093LL ^ iy * 19349663LL;
-}
+/// Points binned by square cells, for searches within one cell of a point.
+class PointHash {
+ public:
+  explicit PointHash(double cell) : cell_(cell) {}
+  /// Adds the point (x, y) with its tag.
+  void add(double x, double y, std::size_t tag) { cells_[key(x, y)].push_back({x, y, tag}); }
+  /// Calls f(x, y, tag) for the points of the 3 × 3 cells about (x, y) (a point may come twice
+  /// where two cells share a hash key; the callers' tests do not mind).
+  template <class F>
+  void forNear(double x, double y, F&& f) const {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const auto it = cells_.find(key(x + dx * cell_, y + dy * cell_));
+        if (it == cells_.end()) continue;
+        for (const Point& q : it->second)
+          f(q.x, q.y, q.tag);
+      }
+    }
+  }
+
+ private:
+  struct Point {
+    double x, y;
+    std::size_t tag;
+  };
+  std::int64_t key(double x, double y) const {
+    const auto ix = static_cast<std::int64_t>(std::floor(x / cell_));
+    const auto iy = static_cast<std::int64_t>(std::floor(y / cell_));
+    return ix * 73856093LL ^ iy * 19349663LL;
+  }
+  double cell_;
+  std::unordered_map<std::int64_t, std::vector<Point>> cells_;
+};
 
 /// Pairs the merge candidates: partner[k] = index (into `cand`) of k's partner, or −1.
 std::vector<std::ptrdiff_t> pairCandidates(const ParticleSet& ps,
@@ -73,9 +101,9 @@ std::vector<std::ptrdiff_t> pairCandidates(const ParticleSet& ps,
   double size = 0.0;
   for (const std::size_t i : cand)
     size = std::max(size, 1.5 * naturalH(ps.m[i], prm) / prm.h_over_dx);
-  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+  PointHash hash(size);
   for (std::size_t k = 0; k < cand.size(); ++k)
-    cells[cellKey(ps.x[cand[k]], ps.y[cand[k]], size)].push_back(k);
+    hash.add(ps.x[cand[k]], ps.y[cand[k]], k);
   std::vector<std::ptrdiff_t> partner(cand.size(), -1);
   for (std::size_t k = 0; k < cand.size(); ++k) {
     if (partner[k] >= 0) continue;
@@ -83,31 +111,79 @@ std::vector<std::ptrdiff_t> pairCandidates(const ParticleSet& ps,
     const double reach = 1.5 * naturalH(ps.m[i], prm) / prm.h_over_dx;
     double best = reach * reach;
     std::ptrdiff_t best_k = -1;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const auto it = cells.find(cellKey(ps.x[i] + dx * size, ps.y[i] + dy * size, size));
-        if (it == cells.end()) continue;
-        for (const std::size_t l : it->second) {
-          if (l == k || partner[l] >= 0) continue;
-          const std::size_t j = cand[l];
-          const double ratio = ps.m[j] / ps.m[i];
-          if (ratio > 1.5 || ratio < 1.0 / 1.5) continue;
-          const double d2 =
-              (ps.x[j] - ps.x[i]) * (ps.x[j] - ps.x[i]) + (ps.y[j] - ps.y[i]) * (ps.y[j] - ps.y[i]);
-          // Nearest first; at equal distance the lower index, so the choice is reproducible.
-          if (d2 < best || (d2 == best && best_k >= 0 && static_cast<std::ptrdiff_t>(l) < best_k)) {
-            best = d2;
-            best_k = static_cast<std::ptrdiff_t>(l);
-          }
-        }
+    hash.forNear(ps.x[i], ps.y[i], [&](double x, double y, std::size_t l) {
+      const double ratio = ps.m[cand[l]] / ps.m[i];
+      if (l == k || partner[l] >= 0 || ratio > 1.5 || ratio < 1.0 / 1.5) return;
+      const double d2 = (x - ps.x[i]) * (x - ps.x[i]) + (y - ps.y[i]) * (y - ps.y[i]);
+      const auto tag = static_cast<std::ptrdiff_t>(l);
+      // Nearest first; at equal distance the lower index, so the choice is reproducible.
+      if (d2 < best || (d2 == best && best_k >= 0 && tag < best_k)) {
+        best = d2;
+        best_k = tag;
       }
-    }
+    });
     if (best_k >= 0) {
       partner[k] = best_k;
       partner[static_cast<std::size_t>(best_k)] = static_cast<std::ptrdiff_t>(k);
     }
   }
   return partner;
+}
+
+/// The merges to do: other[i] is, for the first row of an accepted pair, the other row, −2 for
+/// the second row (dropped), −1 otherwise. A merged particle must not land on another one: two
+/// pairs that cross (the diagonals of a square of four) would put theirs on one spot, and a pair
+/// that straddles a third particle would put it on that one. So a merge whose centre lies within
+/// half its spacing of another row (other than the pair) or of a merged centre accepted before,
+/// or nearer a wall than the clearance, is not done.
+std::vector<std::ptrdiff_t> acceptMerges(const ParticleSet& ps,
+                                         const std::vector<std::size_t>& cand,
+                                         const std::vector<std::ptrdiff_t>& partner,
+                                         const WallSet& walls, const RefinementParams& prm) {
+  const std::size_t n = ps.fluidCount();
+  std::vector<std::ptrdiff_t> other(n, -1);
+  if (cand.empty()) return other;
+  double cell = 0.0;
+  for (const std::size_t i : cand)
+    cell = std::max(cell, naturalH(2.0 * ps.m[i], prm) / prm.h_over_dx);
+  PointHash rows(cell), centres(cell);
+  for (std::size_t i = 0; i < n; ++i)
+    rows.add(ps.x[i], ps.y[i], i);
+  for (std::size_t k = 0; k < cand.size(); ++k) {
+    if (partner[k] < 0 || static_cast<std::size_t>(partner[k]) < k) continue;
+    const std::size_t a = cand[k], b = cand[static_cast<std::size_t>(partner[k])];
+    const double m = ps.m[a] + ps.m[b];
+    const double x = (ps.m[a] * ps.x[a] + ps.m[b] * ps.x[b]) / m;
+    const double y = (ps.m[a] * ps.y[a] + ps.m[b] * ps.y[b]) / m;
+    const double dx = naturalH(m, prm) / prm.h_over_dx;
+    if (!clearOfWalls(walls, x, y, prm.wall_clearance * dx)) continue;
+    bool crowded = false;
+    auto near = [&](double ox, double oy) { return std::hypot(ox - x, oy - y) < 0.5 * dx; };
+    centres.forNear(x, y, [&](double ox, double oy, std::size_t) { crowded |= near(ox, oy); });
+    rows.forNear(x, y, [&](double ox, double oy, std::size_t j) {
+      crowded |= j != a && j != b && near(ox, oy);
+    });
+    if (crowded) continue;
+    centres.add(x, y, k);
+    other[a] = static_cast<std::ptrdiff_t>(b);
+    other[b] = -2;
+  }
+  return other;
+}
+
+/// The merged particle of rows a and b (mass, linear momentum and volume kept).
+Row mergedRow(const Row& ra, const Row& rb) {
+  Row r;
+  r.m = ra.m + rb.m;
+  r.x = (ra.m * ra.x + rb.m * rb.x) / r.m;
+  r.y = (ra.m * ra.y + rb.m * rb.y) / r.m;
+  r.vx = (ra.m * ra.vx + rb.m * rb.vx) / r.m;
+  r.vy = (ra.m * ra.vy + rb.m * rb.vy) / r.m;
+  r.rho = r.m / (ra.m / ra.rho + rb.m / rb.rho);
+  r.h = 0.0;  // set by the caller
+  r.id = std::min(ra.id, rb.id);
+  r.target = 0.5 * (ra.target + rb.target);
+  return r;
 }
 
 }  // namespace
@@ -127,71 +203,16 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
   for (std::size_t i = 0; i < n; ++i) {
     if (may_merge[i] && naturalH(ps.m[i], prm) < prm.merge_below * target_h[i]) cand.push_back(i);
   }
-  const std::vector<std::ptrdiff_t> partner = pairCandidates(ps, cand, prm);
-  // other[i]: for the first row of a pair, the other row; −2 for the second (dropped).
-  std::vector<std::ptrdiff_t> other(n, -1);
+  const std::vector<std::ptrdiff_t> other =
+      acceptMerges(ps, cand, pairCandidates(ps, cand, prm), walls, prm);
   RefinementStats st;
-  // A merged particle must not land on another one: two pairs that cross (the diagonals of a
-  // square of four) would put theirs on one spot, and a pair that straddles a third particle
-  // would put it on that one. So a merge whose centre lies within half its spacing of another
-  // row (other than the pair) or of a merged centre accepted before is not done.
-  std::unordered_map<std::int64_t, std::vector<std::pair<double, double>>> centres;
-  std::unordered_map<std::int64_t, std::vector<std::size_t>> rows;
-  double cell = 0.0;
-  for (const std::size_t i : cand)
-    cell = std::max(cell, naturalH(2.0 * ps.m[i], prm) / prm.h_over_dx);
-  if (!cand.empty()) {
-    for (std::size_t i = 0; i < n; ++i)
-      rows[cellKey(ps.x[i], ps.y[i], cell)].push_back(i);
-  }
-  for (std::size_t k = 0; k < cand.size(); ++k) {
-    if (partner[k] < 0 || static_cast<std::size_t>(partner[k]) < k) continue;
-    const std::size_t a = cand[k], b = cand[static_cast<std::size_t>(partner[k])];
-    const double m = ps.m[a] + ps.m[b];
-    const double x = (ps.m[a] * ps.x[a] + ps.m[b] * ps.x[b]) / m;
-    const double y = (ps.m[a] * ps.y[a] + ps.m[b] * ps.y[b]) / m;
-    const double dx = naturalH(m, prm) / prm.h_over_dx;
-    if (!clearOfWalls(walls, x, y, prm.wall_clearance * dx)) continue;
-    bool crowded = false;
-    for (int cy = -1; cy <= 1 && !crowded; ++cy) {
-      for (int cx = -1; cx <= 1 && !crowded; ++cx) {
-        const std::int64_t key = cellKey(x + cx * cell, y + cy * cell, cell);
-        if (const auto it = centres.find(key); it != centres.end()) {
-          for (const auto& [ox, oy] : it->second)
-            crowded = crowded || std::hypot(ox - x, oy - y) < 0.5 * dx;
-        }
-        if (const auto it = rows.find(key); it != rows.end()) {
-          for (const std::size_t j : it->second) {
-            crowded =
-                crowded || (j != a && j != b && std::hypot(ps.x[j] - x, ps.y[j] - y) < 0.5 * dx);
-          }
-        }
-      }
-    }
-    if (crowded) continue;
-    centres[cellKey(x, y, cell)].emplace_back(x, y);
-    other[a] = static_cast<std::ptrdiff_t>(b);
-    other[b] = -2;
-  }
-
   std::vector<Row> out;
   out.reserve(n + n / 8);
   for (std::size_t i = 0; i < n; ++i) {
     if (other[i] == -2) continue;
     if (other[i] >= 0) {
-      const std::size_t b = static_cast<std::size_t>(other[i]);
-      const Row ra = rowOf(ps, i, target_h[i]), rb = rowOf(ps, b, target_h[b]);
-      Row r;
-      r.m = ra.m + rb.m;
-      r.x = (ra.m * ra.x + rb.m * rb.x) / r.m;
-      r.y = (ra.m * ra.y + rb.m * rb.y) / r.m;
-      r.vx = (ra.m * ra.vx + rb.m * rb.vx) / r.m;
-      r.vy = (ra.m * ra.vy + rb.m * rb.vy) / r.m;
-      r.rho = r.m / (ra.m / ra.rho + rb.m / rb.rho);
-      r.h = 0.0;  // set below
-      r.id = std::min(ra.id, rb.id);
-      r.target = 0.5 * (ra.target + rb.target);
-      out.push_back(r);
+      const auto b = static_cast<std::size_t>(other[i]);
+      out.push_back(mergedRow(rowOf(ps, i, target_h[i]), rowOf(ps, b, target_h[b])));
       ++st.merges;
       continue;
     }
