@@ -39,6 +39,25 @@ enum class ParticleShifting {
   Lind2012  ///< Lind et al. 2012: the shift scales with each particle's own speed
 };
 
+/// Where a refinement zone is (`[[refinement]]`, `zone`).
+enum class RefinementZoneKind {
+  Disc,     ///< a disc about a centre, fixed or travelling at a constant velocity
+  HullBand  ///< a band of given width about a body's hull, moving with it
+};
+
+/// `[[refinement]]`: one zone of adaptive particle refinement (docs/refinement.md).
+struct RefinementZoneConfig {
+  RefinementZoneKind zone = RefinementZoneKind::Disc;  ///< disc or hull band
+  double h_m = 0.0;       ///< target smoothing length inside the zone [m]
+  double x_m = 0.0;       ///< disc: centre at t = 0 [m]
+  double y_m = 0.0;       ///< disc: centre at t = 0 [m]
+  double vx_ms = 0.0;     ///< disc: velocity [m/s]
+  double vy_ms = 0.0;     ///< disc: velocity [m/s]
+  double radius_m = 0.0;  ///< disc: radius [m]
+  std::string body;       ///< hull band: the body (default: the first)
+  double band_m = 0.0;    ///< hull band: width from the hull [m]
+};
+
 /// `[fluid]`: material, resolution and initial layout.
 struct FluidConfig {
   double rho0_kgm3 = 1000.0;               ///< reference density [kg/m^3]
@@ -51,6 +70,7 @@ struct FluidConfig {
   double growth = 1.03;                    ///< graded layout: ring-to-ring h ratio q, (38) [-]
   double refined_radius_m = 0.3;           ///< graded layout: radius of the constant-h0 zone [m]
   std::vector<FluidBlockConfig> blocks;    ///< used by LayoutKind::Blocks
+  int refinement_every = 10;               ///< steps between split/merge passes (`[[refinement]]`)
 };
 
 /// How ghost pressures are set (`physics.ghost_pressure`).
@@ -260,19 +280,20 @@ struct RunConfig {
 
 /// The whole case.
 struct CaseConfig {
-  std::string name = "case";          ///< case name; default output folder out/<name>
-  std::string source_path;            ///< file the case was read from (not a key)
-  FluidConfig fluid;                  ///< `[fluid]`
-  PhysicsConfig physics;              ///< `[physics]`
-  TankConfig tank;                    ///< `[tank]`
-  DomainConfig domain;                ///< `[domain]`
-  TimeConfig time;                    ///< `[time]`
-  NeighbourConfig neighbours;         ///< `[neighbours]`
-  LoadsConfig loads;                  ///< `[loads]`
-  OutputConfig output;                ///< `[output]`
-  RunConfig run;                      ///< `[run]`
-  std::vector<BodyConfig> bodies;     ///< `[[body]]`
-  std::vector<SensorConfig> sensors;  ///< `[[sensor]]`
+  std::string name = "case";                     ///< case name; default output folder out/<name>
+  std::string source_path;                       ///< file the case was read from (not a key)
+  FluidConfig fluid;                             ///< `[fluid]`
+  PhysicsConfig physics;                         ///< `[physics]`
+  TankConfig tank;                               ///< `[tank]`
+  DomainConfig domain;                           ///< `[domain]`
+  TimeConfig time;                               ///< `[time]`
+  NeighbourConfig neighbours;                    ///< `[neighbours]`
+  LoadsConfig loads;                             ///< `[loads]`
+  OutputConfig output;                           ///< `[output]`
+  RunConfig run;                                 ///< `[run]`
+  std::vector<BodyConfig> bodies;                ///< `[[body]]`
+  std::vector<SensorConfig> sensors;             ///< `[[sensor]]`
+  std::vector<RefinementZoneConfig> refinement;  ///< `[[refinement]]`
 };
 
 }  // namespace slamsph::app

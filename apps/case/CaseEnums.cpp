@@ -18,6 +18,10 @@ constexpr std::array<std::pair<DensityDiffusion, std::string_view>, 2> kDiffusio
     {DensityDiffusion::MolteniColagrossi, "molteni_colagrossi"},
 }};
 
+constexpr std::array<std::pair<RefinementZoneKind, std::string_view>, 2> kZoneNames{{
+    {RefinementZoneKind::Disc, "disc"},
+    {RefinementZoneKind::HullBand, "hull_band"},
+}};
 constexpr std::array<std::pair<ParticleShifting, std::string_view>, 3> kShiftingNames{{
     {ParticleShifting::None, "none"},
     {ParticleShifting::Sun2017, "sun2017"},
@@ -115,6 +119,9 @@ std::string_view toString(LayoutKind layout) {
 std::string_view toString(DensityDiffusion diffusion) {
   return nameOf(kDiffusionNames, diffusion);
 }
+std::string_view toString(RefinementZoneKind zone) {
+  return nameOf(kZoneNames, zone);
+}
 std::string_view toString(ParticleShifting shifting) {
   return nameOf(kShiftingNames, shifting);
 }
@@ -156,6 +163,9 @@ std::optional<LayoutKind> layoutKindFromString(std::string_view name) {
 std::optional<DensityDiffusion> densityDiffusionFromString(std::string_view name) {
   return valueOf<DensityDiffusion>(kDiffusionNames, name);
 }
+std::optional<RefinementZoneKind> refinementZoneFromString(std::string_view name) {
+  return valueOf<RefinementZoneKind>(kZoneNames, name);
+}
 std::optional<ParticleShifting> particleShiftingFromString(std::string_view name) {
   return valueOf<ParticleShifting>(kShiftingNames, name);
 }
@@ -196,6 +206,9 @@ std::vector<std::string> layoutKindNames() {
 }
 std::vector<std::string> densityDiffusionNames() {
   return namesOf(kDiffusionNames);
+}
+std::vector<std::string> refinementZoneNames() {
+  return namesOf(kZoneNames);
 }
 std::vector<std::string> particleShiftingNames() {
   return namesOf(kShiftingNames);

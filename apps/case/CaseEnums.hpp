@@ -17,6 +17,8 @@ std::string_view toString(LayoutKind layout);
 std::string_view toString(DensityDiffusion diffusion);
 /// Case-file name of a particle shifting: "none", "sun2017" or "lind2012".
 std::string_view toString(ParticleShifting shifting);
+/// Case-file name of a refinement zone kind.
+std::string_view toString(RefinementZoneKind zone);
 /// Case-file name of a tank shape: "none", "rectangle" or "half_disc".
 std::string_view toString(TankShape shape);
 /// Case-file name of a ghost pressure rule: "copy" or "hydrostatic".
@@ -45,6 +47,8 @@ std::optional<LayoutKind> layoutKindFromString(std::string_view name);
 std::optional<DensityDiffusion> densityDiffusionFromString(std::string_view name);
 /// The particle shifting spelled `name`, or nothing.
 std::optional<ParticleShifting> particleShiftingFromString(std::string_view name);
+/// RefinementZoneKind from its case-file name, or nothing.
+std::optional<RefinementZoneKind> refinementZoneFromString(std::string_view name);
 /// The tank shape spelled `name`, or nothing.
 std::optional<TankShape> tankShapeFromString(std::string_view name);
 /// The ghost pressure rule spelled `name`, or nothing.
@@ -73,6 +77,8 @@ std::vector<std::string> layoutKindNames();
 std::vector<std::string> densityDiffusionNames();
 /// Every case-file name of ParticleShifting, in declaration order.
 std::vector<std::string> particleShiftingNames();
+/// Every case-file name of RefinementZoneKind, in declaration order.
+std::vector<std::string> refinementZoneNames();
 /// Every case-file name of TankShape, in declaration order.
 std::vector<std::string> tankShapeNames();
 /// Every case-file name of GhostPressureRule, in declaration order.

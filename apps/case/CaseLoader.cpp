@@ -260,6 +260,36 @@ SensorConfig readSensor(TableReader reader, std::size_t index) {
   return sensor;
 }
 
+RefinementZoneConfig readRefinementZone(TableReader reader) {
+  const bool has_h = reader.has("h_m");
+  RefinementZoneConfig zone;
+  readKeys(reader, refinementKeys(), zone);
+  reader.finish();
+  if (!has_h) reader.fail("h_m", "missing: the zone's target smoothing length (a number > 0)");
+  if (zone.zone == RefinementZoneKind::HullBand) {
+    reader.expect(zone.band_m > 0.0, "band_m", "a number > 0 (the band's width) for a hull band");
+  } else {
+    reader.expect(zone.radius_m > 0.0, "radius_m", "a number > 0 (the disc's radius)");
+  }
+  return zone;
+}
+
+/// Each hull band names an existing body; an absent (or empty) body is the first body.
+void resolveZoneBodies(std::vector<RefinementZoneConfig>& zones,
+                       const std::vector<BodyConfig>& bodies,
+                       const std::vector<TableReader>& readers) {
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    RefinementZoneConfig& zone = zones[i];
+    if (zone.zone != RefinementZoneKind::HullBand) continue;
+    if (bodies.empty())
+      readers[i].fail("zone", "a hull band needs a [[body]], and the case has none");
+    if (zone.body.empty()) zone.body = bodies.front().name;
+    const bool known = std::any_of(bodies.begin(), bodies.end(),
+                                   [&](const BodyConfig& body) { return body.name == zone.body; });
+    if (!known) readers[i].fail("body", "unknown body " + tomlQuoted(zone.body));
+  }
+}
+
 /// Fails on the first `[[TITLE]]` table whose name an earlier one already has.
 template <class Config>
 void checkUniqueNames(const std::vector<Config>& items, const std::vector<TableReader>& readers,
@@ -315,11 +345,15 @@ CaseConfig readCase(const toml::table& table, const CaseSources& sources) {
   const std::vector<TableReader> sensors = root.tableArray("sensor");
   for (std::size_t i = 0; i < sensors.size(); ++i)
     config.sensors.push_back(readSensor(sensors[i], i));
+  const std::vector<TableReader> zones = root.tableArray("refinement");
+  for (const TableReader& zone : zones)
+    config.refinement.push_back(readRefinementZone(zone));
   root.finish();
   checkFluidLayout(config.fluid, fluid);
   checkUniqueNames(config.bodies, bodies, "body");
   checkUniqueNames(config.sensors, sensors, "sensor");
   resolveSensorBodies(config.sensors, config.bodies, sensors);
+  resolveZoneBodies(config.refinement, config.bodies, zones);
   validateCaseGeometry(config, bodies, sensors);
   return config;
 }

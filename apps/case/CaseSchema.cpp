@@ -30,6 +30,29 @@ const std::vector<Key<FluidConfig>>& fluidKeys() {
       number("refined_radius_m", &S::refined_radius_m, "m", nonNegative(),
              "graded layout: radius of the constant-h0 zone around the impact point (0.3 m with "
              "h0 = 1.2 mm and R = 3.6 m gives the paper's ~200 000 particles)"),
+      integer("refinement_every", &S::refinement_every, "–", atLeast(1.0),
+              "with `[[refinement]]` zones: steps between two split/merge passes"),
+  };
+  return keys;
+}
+
+const std::vector<Key<RefinementZoneConfig>>& refinementKeys() {
+  using S = RefinementZoneConfig;
+  static const std::vector<Key<S>> keys{
+      choice("zone", &S::zone, refinementZoneFromString, refinementZoneNames(),
+             "a disc (`x_m`, `y_m`, `radius_m`, `vx_ms`, `vy_ms`) or a band of width `band_m` "
+             "about the hull of `body`"),
+      number("h_m", &S::h_m, "m", positive(),
+             "target smoothing length inside the zone (required); outside it the target rises "
+             "as the graded layout's h does, by `fluid.growth` per ring"),
+      number("x_m", &S::x_m, "m", any(), "disc: centre at t = 0"),
+      number("y_m", &S::y_m, "m", any(), "disc: centre at t = 0"),
+      number("vx_ms", &S::vx_ms, "m/s", any(), "disc: velocity of the centre"),
+      number("vy_ms", &S::vy_ms, "m/s", any(), "disc: velocity of the centre"),
+      number("radius_m", &S::radius_m, "m", nonNegative(), "disc: radius"),
+      text("body", &S::body, "name of a `[[body]]`",
+           "hull band: the body whose hull the band follows (default: the first body)"),
+      number("band_m", &S::band_m, "m", nonNegative(), "hull band: width from the hull"),
   };
   return keys;
 }
@@ -315,6 +338,7 @@ std::vector<SchemaTable> schemaTables() {
           {"body.hull", hullShapeRow + markdownRows(wedgeKeys()) + markdownRows(cylinderKeys()) +
                             markdownRows(polygonKeys())},
           {"output", markdownRows(outputKeys())},
+          {"refinement", markdownRows(refinementKeys())},
           {"run", markdownRows(runKeys())}};
 }
 

@@ -32,6 +32,8 @@ const std::vector<Key<PolygonHullConfig>>& polygonKeys();
 const std::vector<Key<OutputConfig>>& outputKeys();
 /// `[run]`.
 const std::vector<Key<RunConfig>>& runKeys();
+/// `[[refinement]]` (one zone).
+const std::vector<Key<RefinementZoneConfig>>& refinementKeys();
 
 /// A generated table of docs/case-format.md: its name (the marker `<!-- keys:NAME -->`) and rows.
 struct SchemaTable {

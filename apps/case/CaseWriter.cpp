@@ -157,6 +157,10 @@ std::string resolvedCaseToml(const CaseConfig& config) {
     writeBody(out, body);
   for (const SensorConfig& sensor : config.sensors)
     writeSensor(out, sensor);
+  for (const RefinementZoneConfig& zone : config.refinement) {
+    out << "\n[[refinement]]\n";
+    writeKeys(out, refinementKeys(), zone);
+  }
   return out.str();
 }
 

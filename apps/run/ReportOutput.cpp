@@ -61,6 +61,10 @@ void ReportOutput::fill(RunContext& c, double wall) {
     fig.extra_numbers["shift_max_over_h"] = n.max_shift_over_h;
     fig.extra_numbers["shifts_capped"] = static_cast<double>(n.shifts_capped);
   }
+  if (!f.params().refinement_zones.empty()) {
+    fig.extra_numbers["refinement_splits"] = static_cast<double>(n.splits);
+    fig.extra_numbers["refinement_merges"] = static_cast<double>(n.merges);
+  }
   fig.extra_numbers["particle_force_evaluations_per_s"] =
       segment > 0.0 ? n.particle_evaluations / segment : 0.0;
 }

@@ -12,6 +12,35 @@ fluid::Integrator integrator(const CaseConfig& cfg) {
                                                            : fluid::Integrator::Rk3Ssp;
 }
 
+namespace {
+
+/// The `[[refinement]]` zones as the fluid's zones; a hull band's hull is its body's index
+/// (the hulls are added in the order of the bodies).
+std::vector<fluid::RefinementZone> refinementZones(const CaseConfig& cfg) {
+  std::vector<fluid::RefinementZone> zones;
+  for (const RefinementZoneConfig& c : cfg.refinement) {
+    fluid::RefinementZone z;
+    z.h_m = c.h_m;
+    if (c.zone == RefinementZoneKind::HullBand) {
+      z.kind = fluid::RefinementZone::Kind::HullBand;
+      for (std::size_t k = 0; k < cfg.bodies.size(); ++k) {
+        if (cfg.bodies[k].name == c.body) z.hull = static_cast<int>(k);
+      }
+      z.band_m = c.band_m;
+    } else {
+      z.x_m = c.x_m;
+      z.y_m = c.y_m;
+      z.vx_ms = c.vx_ms;
+      z.vy_ms = c.vy_ms;
+      z.radius_m = c.radius_m;
+    }
+    zones.push_back(z);
+  }
+  return zones;
+}
+
+}  // namespace
+
 fluid::FluidParams fluidParams(const CaseConfig& cfg) {
   fluid::FluidParams prm;
   prm.eos = {cfg.fluid.rho0_kgm3, cfg.fluid.c0_ms, cfg.fluid.gamma, cfg.fluid.p0_pa};
@@ -46,6 +75,9 @@ fluid::FluidParams fluidParams(const CaseConfig& cfg) {
   prm.step_rule = cfg.time.step_rule == TimeStepRule::Oger2006 ? fluid::StepRule::Oger2006
                                                                : fluid::StepRule::SoundPlusSpeed;
   prm.domain = domainBox(cfg);
+  prm.refinement_zones = refinementZones(cfg);
+  prm.refinement_every = cfg.fluid.refinement_every;
+  prm.refinement_growth = cfg.fluid.growth > 1.0 ? cfg.fluid.growth : 1.03;
   return prm;
 }
 

@@ -88,12 +88,18 @@ TEST(CaseSchema, EveryStatedRangeIsEnforcedByTheLoader) {
 
 TEST(CaseSchema, ResolvedCaseReadsBackToTheSameText) {
   // The writer and the reader are driven by the same rows: resolve, read, resolve again.
-  const CaseConfig a = parseCase(validCase(), kValidCase, {});
+  // The valid case plus a refinement zone, so that every table of the schema is in it.
+  const std::string text =
+      validCase() + "\n[[refinement]]\nzone = \"hull_band\"\nh_m = 0.004\nband_m = 0.02\n";
+  const CaseConfig a = parseCase(text, kValidCase, {});
   const std::string once = resolvedCaseToml(a);
   const std::string twice = resolvedCaseToml(parseCase(once, "resolved.toml", {}));
   EXPECT_EQ(once, twice);
-  for (const SchemaTable& t : schemaTables())
-    EXPECT_NE(once.find("\n[" + t.name + "]\n"), std::string::npos) << t.name;
+  for (const SchemaTable& t : schemaTables()) {
+    const bool table = once.find("\n[" + t.name + "]\n") != std::string::npos;
+    const bool array = once.find("\n[[" + t.name + "]]\n") != std::string::npos;
+    EXPECT_TRUE(table || array) << t.name;
+  }
 }
 
 TEST(CaseSchema, DocsKeyTablesAreGeneratedFromTheSchema) {
