@@ -243,15 +243,24 @@ bool FluidSolver::refine(double t, long step) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     target[i] = refinement_->targetH(ps_.x[i], ps_.y[i], t, walls_);
+  // A merge candidate may merge unless it is at a free surface: its kernel sum
+  // Σ_j m_j/ρ_j W(x_ij, h_i) (the ghosts and list are those of this step's start) is below
+  // refinement_surface_sum. The sums are taken for the candidates only.
   std::vector<char> may_merge(n, 0);
-  bool any = false;
-  for (std::size_t i = 0; i < n && !any; ++i)
-    any = prm_.h_over_dx * std::sqrt(ps_.m[i] / prm_.eos.rho0) <
-          prm_.refinement.merge_below * target[i];
-  if (any) {  // the kernel sums (one pair pass) only when some row may merge
-    const std::vector<double> sum = shepardSums();
-    for (std::size_t i = 0; i < n; ++i)
-      may_merge[i] = sum[i] >= prm_.refinement_surface_sum;
+  const std::vector<std::uint32_t>& off = nl_.offsets();
+  const std::vector<std::uint32_t>& nbr = nl_.neighbours();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double hn = prm_.h_over_dx * std::sqrt(ps_.m[i] / prm_.eos.rho0);
+    if (!(hn < prm_.refinement.merge_below * target[i])) continue;
+    double sum = ps_.m[i] / ps_.rho[i] * CubicSplineKernel::value(0.0, ps_.h[i]);
+    for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+      const std::size_t j = nbr[k];
+      const double dx = ps_.x[i] - ps_.x[j], dy = ps_.y[i] - ps_.y[j];
+      sum +=
+          ps_.m[j] / ps_.rho[j] * CubicSplineKernel::value(std::sqrt(dx * dx + dy * dy), ps_.h[i]);
+    }
+    may_merge[i] = sum >= prm_.refinement_surface_sum;
   }
   const RefinementStats st = refineParticles(ps_, target, may_merge, walls_, prm_.refinement);
   counters_.splits += st.splits;

@@ -146,9 +146,21 @@ std::vector<std::ptrdiff_t> acceptMerges(const ParticleSet& ps,
   double cell = 0.0;
   for (const std::size_t i : cand)
     cell = std::max(cell, naturalH(2.0 * ps.m[i], prm) / prm.h_over_dx);
+  // Only the rows that a merged centre can be near: within a cell of the candidates' box.
+  double x_lo = ps.x[cand[0]], x_hi = x_lo, y_lo = ps.y[cand[0]], y_hi = y_lo;
+  for (const std::size_t i : cand) {
+    x_lo = std::min(x_lo, ps.x[i]);
+    x_hi = std::max(x_hi, ps.x[i]);
+    y_lo = std::min(y_lo, ps.y[i]);
+    y_hi = std::max(y_hi, ps.y[i]);
+  }
   PointHash rows(cell), centres(cell);
-  for (std::size_t i = 0; i < n; ++i)
-    rows.add(ps.x[i], ps.y[i], i);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.x[i] >= x_lo - cell && ps.x[i] <= x_hi + cell && ps.y[i] >= y_lo - cell &&
+        ps.y[i] <= y_hi + cell) {
+      rows.add(ps.x[i], ps.y[i], i);
+    }
+  }
   for (std::size_t k = 0; k < cand.size(); ++k) {
     if (partner[k] < 0 || static_cast<std::size_t>(partner[k]) < k) continue;
     const std::size_t a = cand[k], b = cand[static_cast<std::size_t>(partner[k])];
@@ -158,7 +170,10 @@ std::vector<std::ptrdiff_t> acceptMerges(const ParticleSet& ps,
     const double dx = naturalH(m, prm) / prm.h_over_dx;
     if (!clearOfWalls(walls, x, y, prm.wall_clearance * dx)) continue;
     bool crowded = false;
-    auto near = [&](double ox, double oy) { return std::hypot(ox - x, oy - y) < 0.5 * dx; };
+    const double r2 = 0.25 * dx * dx;  // (half the spacing)²
+    auto near = [&](double ox, double oy) {
+      return (ox - x) * (ox - x) + (oy - y) * (oy - y) < r2;
+    };
     centres.forNear(x, y, [&](double ox, double oy, std::size_t) { crowded |= near(ox, oy); });
     rows.forNear(x, y, [&](double ox, double oy, std::size_t j) {
       crowded |= j != a && j != b && near(ox, oy);

@@ -30,6 +30,12 @@ double RefinementField::targetH(double x, double y, double t, const WallSet& wal
       const double cx = z.x_m + z.vx_ms * t, cy = z.y_m + z.vy_ms * t;
       dist = std::max(0.0, std::hypot(x - cx, y - cy) - z.radius_m);
     } else {
+      // The distance from the hull's bounding circle bounds the distance from the hull from
+      // below: where even that bound puts the target above the present h, the exact distance
+      // (a closest-point search over the hull's edges) cannot lower it.
+      const bodies::Pose2& g = walls.hullMotion(z.hull).pose;
+      const double lower = std::hypot(x - g.x, y - g.y) - walls.hullRadius(z.hull) - z.band_m;
+      if (z.h_m + slope_ * lower >= h) continue;
       dist = std::max(0.0, walls.hullDistance(z.hull, x, y) - z.band_m);
     }
     h = std::min(h, z.h_m + slope_ * dist);
