@@ -159,6 +159,39 @@ TEST_F(Resume, SigintWritesACheckpointAndResumes) {
   expectSameFields(reference_, out);
 }
 
+/// Adaptive refinement changes the particle count as it goes: a run killed after a checkpoint
+/// and resumed on one thread (the reference runs on two) gives the same bodies.csv and fields.
+TEST(ResumeRefined, SigkillThenResumeWithSplitsAndMergesGivesTheUninterruptedResults) {
+  auto args = [](const std::string& out) {
+    return std::vector<std::string>{
+        SLAMSPH_BIN,
+        "run",
+        std::string(SLAMSPH_SOURCE_DIR) + "/tests/data/refined_wedge.toml",
+        "--quiet",
+        "--threads",
+        "2",
+        "--out",
+        out,
+        "--set",
+        "output.fields_every_s=0.0005",
+        "--set",
+        "output.checkpoint_every_s=0.0005"};
+  };
+  const std::string reference = tmpDir("refined_reference");
+  ASSERT_EQ(runToEnd(args(reference)), 0);
+  EXPECT_NE(readText(reference + "/run.json").find("\"refinement_splits\""), std::string::npos);
+  const std::string out = tmpDir("refined_killed");
+  const pid_t child = spawn(args(out));
+  ASSERT_TRUE(waitForFile(out + "/checkpoint.h5", child));
+  kill(child, SIGKILL);
+  waitFor(child);
+  ASSERT_EQ(status(out), "running") << "the run finished before it could be killed";
+  ASSERT_EQ(runToEnd({SLAMSPH_BIN, "run", "--resume", out, "--quiet", "--threads", "1"}), 0);
+  EXPECT_EQ(status(out), "completed");
+  EXPECT_EQ(readText(out + "/bodies.csv"), readText(reference + "/bodies.csv"));
+  expectSameFields(reference, out);
+}
+
 TEST(ResumeErrors, ResumeWithoutACheckpointIsABadInput) {
   const std::string out = tmpDir("none");
   fs::create_directories(out);
