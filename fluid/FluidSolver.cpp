@@ -18,8 +18,9 @@ FluidSolver::FluidSolver(const FluidParams& prm, ParticleSet particles, WallSet 
   ghost_opt_ = {prm_.ghost_pressure, prm_.gravity, &eos_};
   if (!prm_.refinement_zones.empty()) {
     double h_max = prm_.refinement_h_max;
-    for (std::size_t i = 0; prm_.refinement_h_max <= 0.0 && i < ps_.fluidCount(); ++i)
-      h_max = std::max(h_max, ps_.h[i]);
+    if (h_max <= 0.0 && ps_.fluidCount() > 0)
+      h_max = *std::max_element(ps_.h.begin(), ps_.h.begin() + ps_.fluidCount());
+    // The pass reads the fluid's own h/Δx and ρ0: one source for each.
     prm_.refinement.h_over_dx = prm_.h_over_dx;
     prm_.refinement.rho0 = prm_.eos.rho0;
     refinement_.emplace(prm_.refinement_zones, h_max, prm_.refinement_growth, prm_.h_over_dx);
@@ -249,17 +250,14 @@ bool FluidSolver::refine(double t, long step) {
   std::vector<char> may_merge(n, 0);
   const std::vector<std::uint32_t>& off = nl_.offsets();
   const std::vector<std::uint32_t>& nbr = nl_.neighbours();
+  const ShepardEvaluator shepard{ps_.x.data(), ps_.y.data(), ps_.rho.data(),
+                                 ps_.h.data(), ps_.m.data(), nullptr};
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const double hn = prm_.h_over_dx * std::sqrt(ps_.m[i] / prm_.eos.rho0);
-    if (!(hn < prm_.refinement.merge_below * target[i])) continue;
-    double sum = ps_.m[i] / ps_.rho[i] * CubicSplineKernel::value(0.0, ps_.h[i]);
-    for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
-      const std::size_t j = nbr[k];
-      const double dx = ps_.x[i] - ps_.x[j], dy = ps_.y[i] - ps_.y[j];
-      sum +=
-          ps_.m[j] / ps_.rho[j] * CubicSplineKernel::value(std::sqrt(dx * dx + dy * dy), ps_.h[i]);
-    }
+    if (!(naturalH(ps_.m[i], prm_.refinement) < prm_.refinement.merge_below * target[i])) continue;
+    double sum = shepard.begin(i);
+    for (std::uint32_t k = off[i]; k < off[i + 1]; ++k)
+      shepard.pair(i, nbr[k], sum);
     may_merge[i] = sum >= prm_.refinement_surface_sum;
   }
   const RefinementStats st = refineParticles(ps_, target, may_merge, walls_, prm_.refinement);

@@ -100,6 +100,8 @@ class FluidSolver {
   /// particles once (so it is called once per step) and refreshes the ghosts. With refinement
   /// zones, splits and merges particles at every refinement_every-th step (`step`, the step's
   /// index, so that a resumed run refines at the same steps), the zones placed at time `t` [s].
+  /// The defaults suit scenes without zones; a caller that steps a scene with zones passes both
+  /// (with step 0 at every call, each call would refine).
   void beginStep(double t = 0.0, long step = 0);
   /// RK system: copies the state at the start of the step.
   void saveState();

@@ -22,10 +22,6 @@ Row rowOf(const ParticleSet& ps, std::size_t i, double target) {
   return {ps.x[i], ps.y[i], ps.vx[i], ps.vy[i], ps.rho[i], ps.h[i], ps.m[i], ps.id[i], target};
 }
 
-double naturalH(double m, const RefinementParams& prm) {
-  return prm.h_over_dx * std::sqrt(m / prm.rho0);
-}
-
 bool clearOfWalls(const WallSet& walls, double x, double y, double margin) {
   return !walls.mayCross(x, y, margin);
 }

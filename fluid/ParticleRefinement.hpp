@@ -4,6 +4,7 @@
 /// field (RefinementField.hpp): adaptive particle refinement in the manner of Feldman & Bonet
 /// (2007) and Vacondio et al. (2013), without the parent/child buffers of Chiron et al. (2018).
 
+#include <cmath>
 #include <cstddef>
 #include <span>
 
@@ -32,6 +33,12 @@ struct RefinementParams {
   /// and hull, else the operation is not done (a particle never starts inside a hull) [-].
   double wall_clearance = 0.5;
 };
+
+/// The natural smoothing length of a particle of mass m, h_n = (h/Δx)·√(m/ρ0): the h its mass
+/// stands for on a lattice [m].
+inline double naturalH(double m, const RefinementParams& prm) {
+  return prm.h_over_dx * std::sqrt(m / prm.rho0);
+}
 
 /// What one pass did.
 struct RefinementStats {

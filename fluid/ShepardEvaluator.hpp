@@ -22,7 +22,8 @@ struct ShepardEvaluator {
   double begin(std::size_t i) const { return m[i] / rho[i] * CubicSplineKernel::value(0.0, h[i]); }
   /// Adds neighbour j.
   void pair(std::size_t i, std::size_t j, double& s) const {
-    s += m[j] / rho[j] * CubicSplineKernel::value(std::hypot(x[i] - x[j], y[i] - y[j]), h[i]);
+    const double dx = x[i] - x[j], dy = y[i] - y[j];
+    s += m[j] / rho[j] * CubicSplineKernel::value(std::sqrt(dx * dx + dy * dy), h[i]);
   }
   /// Stores the sum.
   void end(std::size_t i, double s) const { out[i] = s; }

@@ -245,7 +245,7 @@ MeasuredRate measureRate(const CaseConfig& cfg, int threads) {
         start = std::chrono::steady_clock::now();
         particle_steps = 0.0;
       }
-      system.beginStep();
+      system.beginStep(t, step);
       fluid::advance(system, integrator(coarse), t, dt);
       t += dt;
       system.pushMotion(t);
