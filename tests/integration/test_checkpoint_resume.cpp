@@ -27,25 +27,34 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// `slamsph run CASE` on two threads into `out`, a checkpoint and a snapshot every 0.5 ms, with
+/// the extra `--set` overrides.
+std::vector<std::string> runCaseArgs(const std::string& case_file, const std::string& out,
+                                     const std::vector<std::string>& sets) {
+  std::vector<std::string> args{SLAMSPH_BIN,
+                                "run",
+                                std::string(SLAMSPH_SOURCE_DIR) + case_file,
+                                "--quiet",
+                                "--threads",
+                                "2",
+                                "--out",
+                                out,
+                                "--set",
+                                "output.fields_every_s=0.0005",
+                                "--set",
+                                "output.checkpoint_every_s=0.0005"};
+  for (const std::string& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  return args;
+}
+
 /// The coarse free drop (DART in the loop, ghosts on a moving hull, sensors): 40 steps after a
-/// ballistic start, a checkpoint and a snapshot every 0.5 ms.
+/// ballistic start.
 std::vector<std::string> runArgs(const std::string& out) {
-  return {SLAMSPH_BIN,
-          "run",
-          std::string(SLAMSPH_SOURCE_DIR) + "/cases/zhao_wedge_drop_1dof.toml",
-          "--quiet",
-          "--threads",
-          "2",
-          "--out",
-          out,
-          "--set",
-          "fluid.h0_m=0.008",
-          "--set",
-          "time.end_s=0.6300",
-          "--set",
-          "output.fields_every_s=0.0005",
-          "--set",
-          "output.checkpoint_every_s=0.0005"};
+  return runCaseArgs("/cases/zhao_wedge_drop_1dof.toml", out,
+                     {"fluid.h0_m=0.008", "time.end_s=0.6300"});
 }
 
 std::string tmpDir(const std::string& name) {
@@ -163,19 +172,7 @@ TEST_F(Resume, SigintWritesACheckpointAndResumes) {
 /// and resumed on one thread (the reference runs on two) gives the same bodies.csv and fields.
 TEST(ResumeRefined, SigkillThenResumeWithSplitsAndMergesGivesTheUninterruptedResults) {
   auto args = [](const std::string& out) {
-    return std::vector<std::string>{
-        SLAMSPH_BIN,
-        "run",
-        std::string(SLAMSPH_SOURCE_DIR) + "/tests/data/refined_wedge.toml",
-        "--quiet",
-        "--threads",
-        "2",
-        "--out",
-        out,
-        "--set",
-        "output.fields_every_s=0.0005",
-        "--set",
-        "output.checkpoint_every_s=0.0005"};
+    return runCaseArgs("/tests/data/refined_wedge.toml", out, {});
   };
   const std::string reference = tmpDir("refined_reference");
   ASSERT_EQ(runToEnd(args(reference)), 0);

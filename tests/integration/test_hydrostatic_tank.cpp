@@ -7,21 +7,15 @@
 #include "fluid/FluidSolver.hpp"
 #include "fluid/LatticeLayout.hpp"
 #include "fluid/Rk3Ssp.hpp"
+#include "tests/support/RestingWater.hpp"
 
 using namespace slamsph::fluid;
+using namespace slamsph::testing_support;
 
 TEST(HydrostaticTank, StaysAtRestWithHydrostaticPressure) {
-  const double width = 1.0, depth = 0.5, g = 9.81, dx = 0.02, h = 1.23 * dx;
-  FluidParams prm;
-  prm.eos = {1000.0, 10.0 * std::sqrt(g * depth), 7.0, 0.0};
-  prm.gravity = g;
-  prm.alpha = 0.1;
-  prm.ghost_pressure = GhostPressure::Hydrostatic;
-  prm.skin = 0.3 * h;
-  prm.domain = {-0.1, width + 0.1, -0.1, 2.0};
-  ParticleSet ps;
-  TaitEos eos(prm.eos);
-  fillRectangle(ps, eos, {h, 1.23, g, depth}, 0.0, width, 0.0, depth);
+  const double width = 1.0, depth = 0.5, g = 9.81, dx = 0.02;
+  const FluidParams prm = restingTankParams(width, depth, dx);
+  const ParticleSet ps = restingTankParticles(prm, width, depth, dx);
   const std::size_t n0 = ps.fluidCount();
   double mass0 = 0.0;
   for (std::size_t i = 0; i < n0; ++i)

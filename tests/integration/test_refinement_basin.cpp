@@ -20,28 +20,15 @@
 #endif
 
 #include "fluid/FluidSolver.hpp"
-#include "fluid/LatticeLayout.hpp"
 #include "fluid/TimeIntegrator.hpp"
+#include "tests/support/RestingWater.hpp"
 
 using namespace slamsph::fluid;
+using namespace slamsph::testing_support;
 
 namespace {
 
 constexpr double kWidth = 3.0, kDepth = 0.5, kG = 9.81, kDx = 0.02, kH = 1.23 * kDx;
-
-struct Sums {
-  double m = 0, px = 0, py = 0, scale = 0;
-};
-Sums sums(const ParticleSet& p) {
-  Sums s;
-  for (std::size_t i = 0; i < p.fluidCount(); ++i) {
-    s.m += p.m[i];
-    s.px += p.m[i] * p.vx[i];
-    s.py += p.m[i] * p.vy[i];
-    s.scale += p.m[i] * (std::abs(p.vx[i]) + std::abs(p.vy[i]));
-  }
-  return s;
-}
 
 struct BasinRun {
   ParticleSet end;
@@ -53,13 +40,7 @@ struct BasinRun {
 
 /// The basin to t_end: a disc of h/2 and radius 0.1 m at mid-depth, from x = 0.4 m at 2 m/s.
 BasinRun runBasin(double t_end) {
-  FluidParams prm;
-  prm.eos = {1000.0, 10.0 * std::sqrt(kG * kDepth), 7.0, 0.0};
-  prm.gravity = kG;
-  prm.alpha = 0.1;
-  prm.ghost_pressure = GhostPressure::Hydrostatic;
-  prm.skin = 0.3 * kH;
-  prm.domain = {-0.1, kWidth + 0.1, -0.1, 2.0};
+  FluidParams prm = restingTankParams(kWidth, kDepth, kDx);
   RefinementZone zone;
   zone.h_m = 0.5 * kH;
   zone.x_m = 0.4;
@@ -68,22 +49,20 @@ BasinRun runBasin(double t_end) {
   zone.vx_ms = 2.0;
   prm.refinement_zones = {zone};
   prm.refinement_every = 5;
-  ParticleSet ps;
-  TaitEos eos(prm.eos);
-  fillRectangle(ps, eos, {kH, 1.23, kG, kDepth}, 0.0, kWidth, 0.0, kDepth);
-  FluidSolver solver(prm, ps, WallSet::rectangularTank(kWidth, 1.0));
+  FluidSolver solver(prm, restingTankParticles(prm, kWidth, kDepth, kDx),
+                     WallSet::rectangularTank(kWidth, 1.0));
   BasinRun r;
-  r.mass0 = sums(solver.particles()).m;
+  r.mass0 = particleTotals(solver.particles()).m;
   double t = 0.0;
   long step = 0;
   while (t < t_end) {
-    const Sums before = sums(solver.particles());
+    const ParticleTotals before = particleTotals(solver.particles());
     const FluidCounters c0 = solver.counters();
     solver.beginStep(t, step);
     const FluidCounters& c = solver.counters();
     // A pass that split or merged, with nothing else moving a particle in beginStep (a push-out).
     if (c.splits + c.merges != c0.splits + c0.merges && c.pushed_out == c0.pushed_out) {
-      const Sums after = sums(solver.particles());
+      const ParticleTotals after = particleTotals(solver.particles());
       r.worst_pass_mass = std::max(r.worst_pass_mass, std::abs(after.m - before.m) / before.m);
       r.worst_pass_momentum =
           std::max(r.worst_pass_momentum,

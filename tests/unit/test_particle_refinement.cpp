@@ -13,8 +13,10 @@
 
 #include "fluid/ParticleRefinement.hpp"
 #include "fluid/RefinementField.hpp"
+#include "tests/support/RestingWater.hpp"
 
 using namespace slamsph::fluid;
+using namespace slamsph::testing_support;
 using slamsph::bodies::Vec2;
 
 namespace {
@@ -36,27 +38,6 @@ ParticleSet block(int n, double x0, double y0, double h, unsigned seed) {
     }
   }
   return ps;
-}
-
-struct Totals {
-  double m = 0, px = 0, py = 0, lz = 0, volume = 0;
-};
-Totals totals(const ParticleSet& ps) {
-  Totals t;
-  for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
-    t.m += ps.m[i];
-    t.px += ps.m[i] * ps.vx[i];
-    t.py += ps.m[i] * ps.vy[i];
-    t.lz += ps.m[i] * (ps.x[i] * ps.vy[i] - ps.y[i] * ps.vx[i]);
-    t.volume += ps.m[i] / ps.rho[i];
-  }
-  return t;
-}
-double scaleOfMomentum(const ParticleSet& ps) {
-  double s = 0;
-  for (std::size_t i = 0; i < ps.fluidCount(); ++i)
-    s += ps.m[i] * (std::abs(ps.vx[i]) + std::abs(ps.vy[i]));
-  return s;
 }
 
 }  // namespace
@@ -94,7 +75,7 @@ TEST(RefinementField, GradesLikeTheLayoutAndFollowsItsZones) {
 
 TEST(ParticleRefinement, SplitKeepsMassMomentumAndSpinAndFillsTheParentsCell) {
   ParticleSet ps = block(10, 0.0, 0.0, kH, 1);
-  const Totals before = totals(ps);
+  const ParticleTotals before = particleTotals(ps);
   const std::size_t n = ps.fluidCount();
   // Target h/4: every particle splits twice, into 16.
   const std::vector<double> target(n, 0.25 * kH);
@@ -104,8 +85,8 @@ TEST(ParticleRefinement, SplitKeepsMassMomentumAndSpinAndFillsTheParentsCell) {
   ASSERT_EQ(ps.fluidCount(), 16 * n);
   EXPECT_EQ(st.splits, 5 * n);  // one split of the parent, four of its children
   EXPECT_EQ(st.merges, 0u);
-  const Totals after = totals(ps);
-  const double scale = scaleOfMomentum(ps);
+  const ParticleTotals after = particleTotals(ps);
+  const double scale = after.scale;
   EXPECT_NEAR(after.m, before.m, 1e-13 * before.m);  // round-off of the sum order only
   EXPECT_NEAR(after.px, before.px, 1e-13 * scale);
   EXPECT_NEAR(after.py, before.py, 1e-13 * scale);
@@ -126,7 +107,7 @@ TEST(ParticleRefinement, SplitKeepsMassMomentumAndSpinAndFillsTheParentsCell) {
 
 TEST(ParticleRefinement, MergeKeepsMassMomentumAndVolume) {
   ParticleSet ps = block(12, 0.0, 0.0, kH, 2);
-  const Totals before = totals(ps);
+  const ParticleTotals before = particleTotals(ps);
   const std::size_t n = ps.fluidCount();
   const std::vector<double> target(n, 4.0 * kH);  // every particle is far too fine
   const std::vector<char> may(n, 1);
@@ -134,8 +115,8 @@ TEST(ParticleRefinement, MergeKeepsMassMomentumAndVolume) {
   // On a square lattice every particle finds a partner: half as many rows.
   EXPECT_EQ(st.merges, n / 2);
   EXPECT_EQ(ps.fluidCount(), n / 2);
-  const Totals after = totals(ps);
-  const double scale = scaleOfMomentum(ps);
+  const ParticleTotals after = particleTotals(ps);
+  const double scale = after.scale;
   EXPECT_NEAR(after.m, before.m, 1e-13 * before.m);
   EXPECT_NEAR(after.px, before.px, 1e-13 * scale);
   EXPECT_NEAR(after.py, before.py, 1e-13 * scale);
