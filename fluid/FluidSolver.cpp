@@ -16,6 +16,7 @@ namespace slamsph::fluid {
 FluidSolver::FluidSolver(const FluidParams& prm, ParticleSet particles, WallSet walls)
     : prm_(prm), eos_(prm.eos), ps_(std::move(particles)), walls_(std::move(walls)) {
   ghost_opt_ = {prm_.ghost_pressure, prm_.gravity, &eos_};
+  if (prm_.gravity > 0.0) hydro_ = {prm_.hydrostatic_level, prm_.eos.rho0 * prm_.gravity};
   if (!prm_.refinement_zones.empty()) {
     double h_max = prm_.refinement_h_max;
     if (h_max <= 0.0 && ps_.fluidCount() > 0)
@@ -260,7 +261,17 @@ bool FluidSolver::refine(double t, long step) {
       shepard.pair(i, nbr[k], sum);
     may_merge[i] = sum >= prm_.refinement_surface_sum;
   }
-  const RefinementStats st = refineParticles(ps_, target, may_merge, walls_, prm_.refinement);
+  // A row that will split gets the slopes its children are reconstructed along.
+  std::vector<FieldSlopes> slopes(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double hn = naturalH(ps_.m[i], prm_.refinement);
+    if (!(hn > prm_.refinement.split_above * target[i])) continue;
+    const double child_offset = std::sqrt(2.0) * 0.25 * hn / prm_.h_over_dx;  // |(±Δx/4, ±Δx/4)|
+    slopes[i] = limitedSlopes(ps_, nl_, i, child_offset);
+  }
+  const RefinementStats st =
+      refineParticles(ps_, target, may_merge, walls_, prm_.refinement, slopes);
   counters_.splits += st.splits;
   counters_.merges += st.merges;
   if (st.splits == 0 && st.merges == 0 && st.resized == 0) return false;
@@ -310,14 +321,18 @@ void FluidSolver::evaluateRates(double /*t*/) {
   // neighbour is one or two cache lines.
   const std::size_t rows = ps_.size();
   rows_.resize(rows);
+  const std::vector<GhostRef>& ghost_refs = ghosts_.ghosts();
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < rows; ++k) {
     const double inv_rho = 1.0 / ps_.rho[k], inv_h = 1.0 / ps_.h[k];
-    rows_[k] = {ps_.x[k], ps_.y[k],   ps_.vx[k],          ps_.vy[k],
-                ps_.h[k], inv_h,      ps_.m[k],           ps_.p[k] * inv_rho * inv_rho,
-                ps_.c[k], ps_.rho[k], ps_.m[k] * inv_rho, CubicSplineKernel::gradScale(inv_h)};
+    rows_[k] = {ps_.x[k],           ps_.y[k],
+                ps_.vx[k],          ps_.vy[k],
+                ps_.h[k],           inv_h,
+                ps_.m[k],           dynamicPressure(k, ghost_refs) * inv_rho * inv_rho,
+                ps_.c[k],           ps_.rho[k],
+                ps_.m[k] * inv_rho, CubicSplineKernel::gradScale(inv_h)};
   }
-  const RateInputs in{rows_.data(), termCoefficients(), prm_.gravity};
+  const RateInputs in{rows_.data(), termCoefficients(), prm_.gravity, hydro_};
   const RateOutputs out{drho_.data(), ax_.data(), ay_.data()};
   terms::withEnabledTerms(in.k, [&](auto set) {
     forEachPairSimd(nl_, n, RateEvaluator<decltype(set)>{in, out});
@@ -325,6 +340,15 @@ void FluidSolver::evaluateRates(double /*t*/) {
   ++counters_.rate_evaluations;
   counters_.particle_evaluations += static_cast<double>(n);
   counters_.pair_entries += static_cast<double>(nl_.entries());
+}
+
+double FluidSolver::dynamicPressure(std::size_t k, const std::vector<GhostRef>& ghost_refs) const {
+  if (!hydro_.on()) return ps_.p[k];
+  const std::size_t n = ps_.fluidCount();
+  if (k < n) return ps_.p[k] - hydro_.pressure(ps_.y[k]);
+  // A ghost mirrors its source's dynamic pressure, whichever rule set its total pressure.
+  const std::size_t s = ghost_refs[k - n].source;
+  return ps_.p[s] - hydro_.pressure(ps_.y[s]);
 }
 
 terms::TermCoefficients FluidSolver::termCoefficients() const {

@@ -3,12 +3,14 @@
 /// The weakly-compressible SPH fluid of Oger et al. 2006 §2, as a Runge-Kutta system.
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
 #include "bodies/Wrench2.hpp"
 #include "fluid/FluidRestart.hpp"
 #include "fluid/GhostBuilder.hpp"
+#include "fluid/HydrostaticReference.hpp"
 #include "fluid/NeighbourList.hpp"
 #include "fluid/ParticleRefinement.hpp"
 #include "fluid/ParticleSet.hpp"
@@ -50,6 +52,10 @@ struct FluidParams {
   double cfl = 0.23;                                   ///< K of the time step (15)
   StepRule step_rule = StepRule::SoundPlusSpeed;       ///< what sets the time step
   GhostPressure ghost_pressure = GhostPressure::Copy;  ///< ghost pressure rule
+  /// Still-water level below which the hydrostatic pressure is taken out of the pressure term
+  /// and its gradient added exactly (HydrostaticReference; the ghosts then mirror the dynamic
+  /// pressure P − p_h of their source); −∞ switches it off [m].
+  double hydrostatic_level = -std::numeric_limits<double>::infinity();
   /// Put fluid particles that crossed a tank wall or into a hull back (mirror position,
   /// reflected normal velocity) before each evaluation: mirror ghosts repel a particle less the
   /// closer it gets, since ∇W → 0 at r → 0, so a free-surface particle met by a keel, or a thin
@@ -179,6 +185,9 @@ class FluidSolver {
   void selectNearWalls();
   void rowSkins(std::vector<double>& skins);
   bool hullsMovedTooFar(double dt_ahead) const;
+  /// The pressure the pair terms read of row k: P, or P − p_h with a HydrostaticReference (a
+  /// ghost: its source's).
+  double dynamicPressure(std::size_t k, const std::vector<GhostRef>& ghost_refs) const;
 
   FluidParams prm_;
   TaitEos eos_;
@@ -194,6 +203,7 @@ class FluidSolver {
   std::vector<PairRow> rows_;  // per-row data of the pair loop, packed
   FluidCounters counters_;
   GhostOptions ghost_opt_;
+  HydrostaticReference hydro_;                  // off unless prm_.hydrostatic_level is set
   std::vector<bodies::Pose2> hull_pose_built_;  // hull poses at the last list build
   std::vector<int> ghost_hull_;                 // hull of each ghost row, −1 for tank walls
   std::vector<std::uint32_t> near_walls_;       // rows that may cross a wall before the next build

@@ -15,11 +15,24 @@ namespace {
 struct Row {
   double x, y, vx, vy, rho, h, m;
   std::int64_t id;
-  double target;  // target h at the row's place before the pass [m]
+  double target;       // target h at the row's place before the pass [m]
+  FieldSlopes slopes;  // for the children of a split (zero: they copy the row)
 };
 
-Row rowOf(const ParticleSet& ps, std::size_t i, double target) {
-  return {ps.x[i], ps.y[i], ps.vx[i], ps.vy[i], ps.rho[i], ps.h[i], ps.m[i], ps.id[i], target};
+Row rowOf(const ParticleSet& ps, std::size_t i, double target, std::span<const FieldSlopes> s) {
+  return {ps.x[i], ps.y[i], ps.vx[i], ps.vy[i], ps.rho[i],
+          ps.h[i], ps.m[i], ps.id[i], target,   s.empty() ? FieldSlopes{} : s[i]};
+}
+
+/// Row r's fields moved by δ = (dx, dy) along its slopes: ρ + ∇ρ·δ, and v + S·δ with S the
+/// symmetric part of ∇v (the strain rate). The rotation part is left out: with it the four
+/// children would carry a spin m·(Δx/4)²·ω that the parent does not have.
+void reconstruct(Row& r, double dx, double dy) {
+  const FieldSlopes& s = r.slopes;
+  const double sxy = 0.5 * (s.vx[1] + s.vy[0]);
+  r.rho += s.rho[0] * dx + s.rho[1] * dy;
+  r.vx += s.vx[0] * dx + sxy * dy;
+  r.vy += sxy * dx + s.vy[1] * dy;
 }
 
 bool clearOfWalls(const WallSet& walls, double x, double y, double margin) {
@@ -49,6 +62,7 @@ std::size_t splitInto(const Row& r, const WallSet& walls, const RefinementParams
     Row child = r;
     child.x = r.x + ox[c];
     child.y = r.y + oy[c];
+    reconstruct(child, ox[c], oy[c]);
     child.m = 0.25 * r.m;  // exact in binary: four children sum to the parent's mass
     child.id = c == 0 ? r.id : next_id++;
     splits += splitInto(child, walls, prm, next_id, out);
@@ -201,10 +215,11 @@ Row mergedRow(const Row& ra, const Row& rb) {
 
 RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_h,
                                 std::span<const char> may_merge, const WallSet& walls,
-                                const RefinementParams& prm) {
+                                const RefinementParams& prm, std::span<const FieldSlopes> slopes) {
   const std::size_t n = ps.fluidCount();
-  if (target_h.size() < n || may_merge.size() < n) {
-    throw std::invalid_argument("refineParticles: a target h and a merge flag per fluid row");
+  if (target_h.size() < n || may_merge.size() < n || (!slopes.empty() && slopes.size() < n)) {
+    throw std::invalid_argument(
+        "refineParticles: a target h and a merge flag (and slopes, if any) per fluid row");
   }
   std::int64_t next_id = 0;
   for (std::size_t i = 0; i < n; ++i)
@@ -223,11 +238,11 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
     if (other[i] == -2) continue;
     if (other[i] >= 0) {
       const auto b = static_cast<std::size_t>(other[i]);
-      out.push_back(mergedRow(rowOf(ps, i, target_h[i]), rowOf(ps, b, target_h[b])));
+      out.push_back(mergedRow(rowOf(ps, i, target_h[i], {}), rowOf(ps, b, target_h[b], {})));
       ++st.merges;
       continue;
     }
-    st.splits += splitInto(rowOf(ps, i, target_h[i]), walls, prm, next_id, out);
+    st.splits += splitInto(rowOf(ps, i, target_h[i], slopes), walls, prm, next_id, out);
   }
   for (Row& r : out) {
     const double hn = naturalH(r.m, prm);

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <span>
 
+#include "fluid/LimitedSlopes.hpp"
 #include "fluid/ParticleSet.hpp"
 #include "fluid/WallSet.hpp"
 
@@ -53,11 +54,15 @@ struct RefinementStats {
 ///
 /// - **Split** (Feldman & Bonet 2007, square pattern): a row with h_n > split_above·target_h[i]
 ///   becomes four children at (±Δx/4, ±Δx/4) about it (Δx = h_n/h_over_dx, the world axes),
-///   each with a quarter of the mass, half the natural h and the parent's velocity and
-///   density: the children fill the parent's cell on the lattice of half the spacing. Mass,
-///   linear momentum and angular momentum about any point are kept exactly up to round-off
-///   (the children's mass-weighted centre is the parent). Repeated until the children are
-///   within the bound.
+///   each with a quarter of the mass and half the natural h: the children fill the parent's
+///   cell on the lattice of half the spacing. A child takes the parent's density and velocity,
+///   moved to its place along the parent's `slopes` when they are given (ρ + ∇ρ·δ and v + S·δ,
+///   S the strain rate, the symmetric part of ∇v: a linear reconstruction, so that a child
+///   above its parent in water at rest gets the hydrostatic density of its own depth). The offsets
+///   δ sum to zero, so mass, linear momentum and angular momentum about any point are kept up to
+///   round-off either way (the children's mass-weighted centre is the parent, their mean velocity
+///   its velocity, and Σ δ × S·δ = 0 for a symmetric S). Repeated until the children are within the
+///   bound (a grandchild reuses its parent's slopes).
 /// - **Merge** (Vacondio et al. 2013, pairs): rows with h_n < merge_below·target_h[i] and
 ///   `may_merge[i]` (the caller keeps free-surface rows out) are paired, in row order, each with
 ///   its nearest unpaired candidate within 1.5·Δx whose mass is within a factor 1.5; a pair
@@ -73,6 +78,7 @@ struct RefinementStats {
 /// depend on the thread count.
 RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_h,
                                 std::span<const char> may_merge, const WallSet& walls,
-                                const RefinementParams& params);
+                                const RefinementParams& params,
+                                std::span<const FieldSlopes> slopes = {});
 
 }  // namespace slamsph::fluid

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "fluid/CubicSplineKernel.hpp"
+#include "fluid/HydrostaticReference.hpp"
 #include "fluid/PairLoop.hpp"
 #include "fluid/terms/TermSet.hpp"
 
@@ -22,7 +23,7 @@ struct alignas(32) PairRow {
   double h;       ///< smoothing length [m]
   double inv_h;   ///< 1/h [1/m]
   double m;       ///< mass [kg/m]
-  double pr2;     ///< P/ρ² [Pa m^6/kg^2]
+  double pr2;     ///< P/ρ², or (P − p_h)/ρ² with a HydrostaticReference [Pa m^6/kg^2]
   double c;       ///< sound speed [m/s]
   double rho;     ///< density [kg/m^3]
   double vol;     ///< m/ρ [m^2]
@@ -39,6 +40,7 @@ struct RateInputs {
   const PairRow* rows = nullptr;  ///< per-row data, packed
   terms::TermCoefficients k;      ///< coefficients of the optional terms
   double gravity = 0.0;           ///< |g| along −y [m/s^2]
+  HydrostaticReference hydro;     ///< the hydrostatic part taken out of the rows' pr2, or off
 };
 
 /// Output rate arrays (fluid rows).
@@ -49,11 +51,11 @@ struct RateOutputs {
 };
 
 /// dρ_i/dt and dv_i/dt as the sum over neighbours of the terms of `Terms` (a terms::TermList),
-/// plus gravity. Each pair's geometry is computed once and read by every term; the reciprocals
-/// some terms need are computed only when one of them is in the set. The pair term is
-/// branch-free (every piece is evaluated and selected), so that the neighbour loop of
-/// forEachPairSimd vectorises; beyond the support both kernel gradients are zero and so is
-/// every term.
+/// plus gravity (and the exact hydrostatic gradient with a HydrostaticReference). Each pair's
+/// geometry is computed once and read by every term; the reciprocals some terms need are computed
+/// only when one of them is in the set. The pair term is branch-free (every piece is evaluated and
+/// selected), so that the neighbour loop of forEachPairSimd vectorises; beyond the support both
+/// kernel gradients are zero and so is every term.
 template <class Terms>
 struct RateEvaluator {
   RateInputs in;          ///< particle data
@@ -131,10 +133,10 @@ struct RateEvaluator {
     return PairSums{{a.drho, -rj.m * a.coef * g.dx, -rj.m * a.coef * g.dy}};
   }
   /// Writes the rates of row i.
-  void end(std::size_t i, const PairRow&, const PairSums& s) const {
+  void end(std::size_t i, const PairRow& ri, const PairSums& s) const {
     out.drho[i] = s.v[0];
     out.ax[i] = s.v[1];
-    out.ay[i] = s.v[2] - in.gravity;
+    out.ay[i] = s.v[2] - in.gravity + in.hydro.lift(ri.y, ri.rho);
   }
 };
 

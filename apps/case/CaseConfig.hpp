@@ -79,6 +79,13 @@ enum class GhostPressureRule {
   Hydrostatic  ///< P_ghost = P_source + ρ g (y_source − y_ghost), Adami et al. 2012
 };
 
+/// Whether the pressure term reads the dynamic pressure only (`physics.pressure_reference`).
+enum class PressureReference {
+  Auto,        ///< hydrostatic with refinement zones, none otherwise
+  None,        ///< the whole pressure, Oger et al. 2006 (26)
+  Hydrostatic  ///< P − ρ0 g (y_s − y) below the still-water level y_s (HydrostaticReference)
+};
+
 /// `[physics]`: optional terms; each one off costs nothing.
 struct PhysicsConfig {
   bool gravity = true;               ///< body force along -y
@@ -89,7 +96,8 @@ struct PhysicsConfig {
   double delta = 0.1;                ///< δ coefficient of the density diffusion [-]
   bool riemann_dissipation = false;  ///< Zhang, Hu & Adams 2017 Riemann dissipation
   double riemann_eta = 3.0;          ///< its limiter η [-]
-  GhostPressureRule ghost_pressure = GhostPressureRule::Copy;  ///< ghost pressure rule
+  GhostPressureRule ghost_pressure = GhostPressureRule::Copy;      ///< ghost pressure rule
+  PressureReference pressure_reference = PressureReference::Auto;  ///< hydrostatic part out
   bool wall_push_out = true;  ///< put particles that crossed a tank wall or a hull back
   /// The push-out at every evaluation of the rates (true) or at the start of each step only.
   bool wall_push_out_every_stage = true;

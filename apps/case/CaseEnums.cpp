@@ -39,6 +39,12 @@ constexpr std::array<std::pair<GhostPressureRule, std::string_view>, 2> kGhostPr
     {GhostPressureRule::Hydrostatic, "hydrostatic"},
 }};
 
+constexpr std::array<std::pair<PressureReference, std::string_view>, 3> kPressureReferenceNames{{
+    {PressureReference::Auto, "auto"},
+    {PressureReference::None, "none"},
+    {PressureReference::Hydrostatic, "hydrostatic"},
+}};
+
 constexpr std::array<std::pair<TimeStepRule, std::string_view>, 2> kStepRuleNames{{
     {TimeStepRule::SoundPlusSpeed, "sound_plus_speed"},
     {TimeStepRule::Oger2006, "oger2006"},
@@ -132,6 +138,9 @@ std::string_view toString(GhostPressureRule rule) {
   return nameOf(kGhostPressureNames, rule);
 }
 
+std::string_view toString(PressureReference reference) {
+  return nameOf(kPressureReferenceNames, reference);
+}
 std::string_view toString(TimeStepRule rule) {
   return nameOf(kStepRuleNames, rule);
 }
@@ -176,6 +185,9 @@ std::optional<GhostPressureRule> ghostPressureRuleFromString(std::string_view na
   return valueOf<GhostPressureRule>(kGhostPressureNames, name);
 }
 
+std::optional<PressureReference> pressureReferenceFromString(std::string_view name) {
+  return valueOf<PressureReference>(kPressureReferenceNames, name);
+}
 std::optional<TimeStepRule> timeStepRuleFromString(std::string_view name) {
   return valueOf<TimeStepRule>(kStepRuleNames, name);
 }
@@ -218,6 +230,9 @@ std::vector<std::string> tankShapeNames() {
 }
 std::vector<std::string> ghostPressureRuleNames() {
   return namesOf(kGhostPressureNames);
+}
+std::vector<std::string> pressureReferenceNames() {
+  return namesOf(kPressureReferenceNames);
 }
 std::vector<std::string> timeStepRuleNames() {
   return namesOf(kStepRuleNames);

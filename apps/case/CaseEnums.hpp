@@ -23,6 +23,8 @@ std::string_view toString(RefinementZoneKind zone);
 std::string_view toString(TankShape shape);
 /// Case-file name of a ghost pressure rule: "copy" or "hydrostatic".
 std::string_view toString(GhostPressureRule rule);
+/// Case-file name of a pressure reference: "auto", "none" or "hydrostatic".
+std::string_view toString(PressureReference reference);
 /// Case-file name of a time-step rule: "sound_plus_speed" or "oger2006".
 std::string_view toString(TimeStepRule rule);
 /// Case-file name of a time integrator.
@@ -53,6 +55,8 @@ std::optional<RefinementZoneKind> refinementZoneFromString(std::string_view name
 std::optional<TankShape> tankShapeFromString(std::string_view name);
 /// The ghost pressure rule spelled `name`, or nothing.
 std::optional<GhostPressureRule> ghostPressureRuleFromString(std::string_view name);
+/// The pressure reference spelled `name`, or nothing.
+std::optional<PressureReference> pressureReferenceFromString(std::string_view name);
 /// The time-step rule spelled `name`, or nothing.
 std::optional<TimeStepRule> timeStepRuleFromString(std::string_view name);
 /// The integrator called `name`, if any.
@@ -83,6 +87,8 @@ std::vector<std::string> refinementZoneNames();
 std::vector<std::string> tankShapeNames();
 /// Every case-file name of GhostPressureRule, in declaration order.
 std::vector<std::string> ghostPressureRuleNames();
+/// Every case-file name of PressureReference, in declaration order.
+std::vector<std::string> pressureReferenceNames();
 /// Every case-file name of TimeStepRule, in declaration order.
 std::vector<std::string> timeStepRuleNames();
 /// Every case-file name of TimeIntegrator, in declaration order.

@@ -82,6 +82,16 @@ const std::vector<Key<PhysicsConfig>>& physicsKeys() {
              ghostPressureRuleNames(),
              "ghost pressure: copied from the source, Oger et al. 2006 (30), or plus ρ g "
              "(y_source − y_ghost), Adami et al. 2012"),
+      choice("pressure_reference", &S::pressure_reference, pressureReferenceFromString,
+             pressureReferenceNames(),
+             "what the pressure term of the momentum equation reads: the whole pressure "
+             "(`none`, Oger et al. 2006 (26)), or the pressure less the hydrostatic "
+             "ρ0 g (y_s − y) below the still-water level y_s, whose gradient is added exactly "
+             "(`hydrostatic`; the ghosts then mirror that dynamic pressure). y_s is the top of "
+             "the lowest `[[fluid.block]]`, or y = 0 for the half-disc basin. `auto`: "
+             "`hydrostatic` when the case has `[[refinement]]` zones, `none` otherwise. It "
+             "keeps water at rest across a split or merge front (docs/refinement.md); a free "
+             "surface below y_s (a cavity) would be disturbed by it"),
       choice("particle_shifting", &S::particle_shifting, particleShiftingFromString,
              particleShiftingNames(),
              "particle shifting at the start of each step: none (Oger et al. 2006), the δ⁺-SPH "

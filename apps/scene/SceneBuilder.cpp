@@ -1,6 +1,7 @@
 #include "apps/scene/SceneBuilder.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "fluid/GradedLayout.hpp"
 #include "fluid/LatticeLayout.hpp"
@@ -37,6 +38,21 @@ std::vector<fluid::RefinementZone> refinementZones(const CaseConfig& cfg) {
     zones.push_back(z);
   }
   return zones;
+}
+
+/// The still-water level of the hydrostatic reference, or −∞ where it is off: the top of the
+/// lowest fluid block (a higher block's surface lies above it, where nothing changes), or y = 0
+/// for the basin layouts.
+double hydrostaticLevel(const CaseConfig& cfg) {
+  const bool on =
+      cfg.physics.pressure_reference == PressureReference::Hydrostatic ||
+      (cfg.physics.pressure_reference == PressureReference::Auto && !cfg.refinement.empty());
+  if (!on) return -std::numeric_limits<double>::infinity();
+  if (cfg.fluid.layout != LayoutKind::Blocks) return 0.0;
+  double level = std::numeric_limits<double>::infinity();
+  for (const FluidBlockConfig& b : cfg.fluid.blocks)
+    level = std::min(level, b.y_max_m);
+  return cfg.fluid.blocks.empty() ? -std::numeric_limits<double>::infinity() : level;
 }
 
 }  // namespace
@@ -76,6 +92,7 @@ fluid::FluidParams fluidParams(const CaseConfig& cfg) {
                                                                : fluid::StepRule::SoundPlusSpeed;
   prm.domain = domainBox(cfg);
   prm.refinement_zones = refinementZones(cfg);
+  prm.hydrostatic_level = hydrostaticLevel(cfg);
   prm.refinement_every = cfg.fluid.refinement_every;
   prm.refinement_growth = cfg.fluid.growth > 1.0 ? cfg.fluid.growth : 1.03;
   return prm;

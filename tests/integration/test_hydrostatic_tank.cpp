@@ -1,8 +1,11 @@
 /// Hydrostatic tank: after 1 s, p(d) = ρ0·g·d within 3% below the first
-/// three layers, max speed < 1% of √(gH), no particle has left, mass exactly conserved.
+/// three layers, max speed < 1% of √(gH), no particle has left, mass exactly conserved; with
+/// the whole pressure in the pressure term, and with its hydrostatic part taken out and added
+/// back exactly (HydrostaticReference), which must not change the state at rest.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "fluid/FluidSolver.hpp"
 #include "fluid/LatticeLayout.hpp"
@@ -12,9 +15,12 @@
 using namespace slamsph::fluid;
 using namespace slamsph::testing_support;
 
-TEST(HydrostaticTank, StaysAtRestWithHydrostaticPressure) {
+namespace {
+
+void expectAtRest(double hydrostatic_level) {
   const double width = 1.0, depth = 0.5, g = 9.81, dx = 0.02;
-  const FluidParams prm = restingTankParams(width, depth, dx);
+  FluidParams prm = restingTankParams(width, depth, dx);
+  prm.hydrostatic_level = hydrostatic_level;
   const ParticleSet ps = restingTankParticles(prm, width, depth, dx);
   const std::size_t n0 = ps.fluidCount();
   double mass0 = 0.0;
@@ -50,4 +56,14 @@ TEST(HydrostaticTank, StaysAtRestWithHydrostaticPressure) {
   EXPECT_GT(checked, 800);
   std::printf("worst relative pressure error %.4f, vmax/sqrt(gH) %.5f\n", worst,
               vmax / std::sqrt(g * depth));
+}
+
+}  // namespace
+
+TEST(HydrostaticTank, StaysAtRestWithHydrostaticPressure) {
+  expectAtRest(-std::numeric_limits<double>::infinity());
+}
+
+TEST(HydrostaticTank, StaysAtRestWithTheHydrostaticPartTakenOut) {
+  expectAtRest(0.5);  // the still-water level: the tank's depth
 }

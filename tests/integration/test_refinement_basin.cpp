@@ -4,10 +4,11 @@
 /// round-off (compared just before and after each pass), nothing leaves the tank or gets behind
 /// a wall, and the passes are the same on 1 and 2 threads, bit for bit.
 ///
-/// Not asserted, printed: how far the water stays from rest. The bound (peak velocity
-/// below 1 % of √(g·depth), pressure within 2 % of hydrostatic) is not met by this pass: the
-/// factor-2 step in particle spacing at a split or merge front leaves Σ_j V_j ∇W_ij ≠ 0, which
-/// the hydrostatic pressure turns into a spurious force (docs/refinement.md gives the figures).
+/// The water stays at rest (the bounds below). Two things make it, each tried alone in the same
+/// test (docs/refinement.md): the pressure term reads the dynamic pressure only
+/// (HydrostaticReference), since the factor-2 step in spacing at a front leaves
+/// Σ_j V_j ∇W_ij ≠ 0, which the whole hydrostatic pressure turns into a spurious force; and a
+/// split's children take the parent's density moved along its gradient to their own depth.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,6 +50,7 @@ BasinRun runBasin(double t_end) {
   zone.vx_ms = 2.0;
   prm.refinement_zones = {zone};
   prm.refinement_every = 5;
+  prm.hydrostatic_level = kDepth;
   FluidSolver solver(prm, restingTankParticles(prm, kWidth, kDepth, kDx),
                      WallSet::rectangularTank(kWidth, 1.0));
   BasinRun r;
@@ -79,31 +81,61 @@ BasinRun runBasin(double t_end) {
   return r;
 }
 
+/// How far the water is from rest: peak speed, and the pressure's error relative to
+/// hydrostatic below the top three rows (whose relative error is largest).
+struct RestErrors {
+  double vmax = 0.0;           // [m/s]
+  double worst = 0.0;          // largest relative pressure error [-]
+  double rms = 0.0;            // its rms over the rows [-]
+  double x = 0, y = 0, h = 0;  // where the largest is, and its h [m]
+};
+
+RestErrors restErrors(const ParticleSet& p) {
+  RestErrors e;
+  double sum2 = 0.0;
+  std::size_t rows = 0;
+  for (std::size_t i = 0; i < p.fluidCount(); ++i) {
+    e.vmax = std::max(e.vmax, std::hypot(p.vx[i], p.vy[i]));
+    const double d = kDepth - p.y[i];
+    if (d <= 3.0 * kDx) continue;
+    const double err = std::abs(p.p[i] - 1000.0 * kG * d) / (1000.0 * kG * d);
+    if (err > e.worst) e = {e.vmax, err, 0.0, p.x[i], p.y[i], p.h[i]};
+    sum2 += err * err;
+    ++rows;
+  }
+  e.rms = rows > 0 ? std::sqrt(sum2 / static_cast<double>(rows)) : 0.0;
+  return e;
+}
+
 }  // namespace
 
 TEST(RefinementBasin, SweepingZoneSplitsAndMergesKeepingMassAndMomentum) {
   const BasinRun r = runBasin(1.0);
   const ParticleSet& p = r.end;
-  double vmax = 0.0, worst = 0.0, mass = 0.0;
+  double mass = 0.0;
   for (std::size_t i = 0; i < p.fluidCount(); ++i) {
     mass += p.m[i];
-    vmax = std::max(vmax, std::hypot(p.vx[i], p.vy[i]));
     EXPECT_TRUE(p.x[i] > 0.0 && p.x[i] < kWidth && p.y[i] > 0.0) << "particle outside the tank";
-    const double d = kDepth - p.y[i];
-    if (d > 3.0 * kDx)
-      worst = std::max(worst, std::abs(p.p[i] - 1000.0 * kG * d) / (1000.0 * kG * d));
   }
+  const RestErrors e = restErrors(p);
+  const double vmax = e.vmax, worst = e.worst;
   std::printf(
       "splits %zu, merges %zu, %zu rows at the end (3 750 at the start); worst pass: "
-      "mass %.2e, momentum %.2e of sum m|v|; at rest? vmax/sqrt(gH) %.4f (bound 0.01), "
-      "worst pressure error %.3f (bound 0.02)\n",
+      "mass %.2e, momentum %.2e of sum m|v|; vmax/sqrt(gH) %.4f (bound 0.01), worst pressure "
+      "error %.3f (bound 0.02)\n",
       r.counters.splits, r.counters.merges, p.fluidCount(), r.worst_pass_mass,
       r.worst_pass_momentum, vmax / std::sqrt(kG * kDepth), worst);
+  std::printf("worst pressure error at (%.3f, %.3f) m, h %.4f m; rms error %.4f\n", e.x, e.y, e.h,
+              e.rms);
   EXPECT_GT(r.counters.splits, 1000u);  // thousands of operations as the zone crosses 2 m
   EXPECT_GT(r.counters.merges, 1000u);
   EXPECT_LT(r.worst_pass_mass, 1e-13);      // round-off of a sum over ~10⁴ rows
   EXPECT_LT(r.worst_pass_momentum, 1e-12);  // the same, relative to the momentum's scale
   EXPECT_LT(std::abs(mass - r.mass0) / r.mass0, 1e-12);  // nothing left the tank
+  // The bounds for water at rest; without refinement the same basin gives 0.11 % and
+  // 1.8 % (the surface rows' pressure, whose relative error is largest, is left out).
+  EXPECT_LT(vmax / std::sqrt(kG * kDepth), 0.01);
+  EXPECT_LT(worst, 0.02);
 }
 
 TEST(RefinementBasin, BitIdenticalOnOneAndTwoThreads) {

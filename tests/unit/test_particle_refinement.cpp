@@ -11,6 +11,8 @@
 #include <set>
 #include <vector>
 
+#include "fluid/LimitedSlopes.hpp"
+#include "fluid/NeighbourList.hpp"
 #include "fluid/ParticleRefinement.hpp"
 #include "fluid/RefinementField.hpp"
 #include "tests/support/RestingWater.hpp"
@@ -103,6 +105,62 @@ TEST(ParticleRefinement, SplitKeepsMassMomentumAndSpinAndFillsTheParentsCell) {
   EXPECT_NEAR(d_min, 0.25 * kDx, 1e-12);
   std::set<std::int64_t> ids(ps.id.begin(), ps.id.end());
   EXPECT_EQ(ids.size(), ps.fluidCount());
+}
+
+TEST(ParticleRefinement, ChildrenFollowTheParentsSlopesKeepingMomentumAndSpin) {
+  // A linear density and velocity field (with a rotation part) on a lattice: the renormalised
+  // gradient is exact for it, and the limiter leaves it alone in the interior.
+  ParticleSet ps = block(14, 0.0, 0.0, kH, 1);
+  const double grho[2] = {40.0, -90.0}, gvx[2] = {3.0, -5.0}, gvy[2] = {2.0, -1.0};
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+    ps.rho[i] = 1000.0 + grho[0] * ps.x[i] + grho[1] * ps.y[i];
+    ps.vx[i] = 0.5 + gvx[0] * ps.x[i] + gvx[1] * ps.y[i];
+    ps.vy[i] = -0.2 + gvy[0] * ps.x[i] + gvy[1] * ps.y[i];
+  }
+  NeighbourList nl;
+  nl.build(ps, 0.2 * kH);
+  const std::size_t n = ps.fluidCount(), centre = 7 * 14 + 7;
+  const FieldSlopes s = limitedSlopes(ps, nl, centre, 0.25 * std::sqrt(2.0) * kDx);
+  for (int a = 0; a < 2; ++a) {  // round-off of sums of ~30 terms of size ρ/h
+    EXPECT_NEAR(s.rho[a], grho[a], 1e-9 * 1000.0 / kH);
+    EXPECT_NEAR(s.vx[a], gvx[a], 1e-9 / kH);
+    EXPECT_NEAR(s.vy[a], gvy[a], 1e-9 / kH);
+  }
+  // At an extremum there is nothing to reconstruct: the limiter zeroes the slope.
+  ParticleSet peak = block(14, 0.0, 0.0, kH, 1);
+  for (std::size_t i = 0; i < n; ++i)
+    peak.rho[i] = 1000.0 - std::abs(peak.x[i] - peak.x[centre]);
+  nl.build(peak, 0.2 * kH);
+  EXPECT_EQ(limitedSlopes(peak, nl, centre, 0.25 * kDx).rho[0], 0.0);
+
+  // The centre row splits along its slopes: each child has the linear field's density at its
+  // place and the strain part of the velocity gradient; mass, momentum and spin are kept.
+  nl.build(ps, 0.2 * kH);
+  std::vector<double> target(n, kH);
+  target[centre] = 0.5 * kH;
+  std::vector<FieldSlopes> slopes(n);
+  slopes[centre] = s;
+  const ParticleTotals before = particleTotals(ps);
+  const double x0 = ps.x[centre], y0 = ps.y[centre], rho0 = ps.rho[centre];
+  const double vx0 = ps.vx[centre], vy0 = ps.vy[centre];
+  refineParticles(ps, target, std::vector<char>(n, 0), WallSet{}, RefinementParams{}, slopes);
+  ASSERT_EQ(ps.fluidCount(), n + 3);
+  const double sxy = 0.5 * (gvx[1] + gvy[0]);
+  int children = 0;
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+    const double dx = ps.x[i] - x0, dy = ps.y[i] - y0;
+    if (std::hypot(dx, dy) > 0.5 * kDx) continue;
+    ++children;
+    EXPECT_NEAR(ps.rho[i], rho0 + grho[0] * dx + grho[1] * dy, 1e-9);
+    EXPECT_NEAR(ps.vx[i], vx0 + gvx[0] * dx + sxy * dy, 1e-9);
+    EXPECT_NEAR(ps.vy[i], vy0 + sxy * dx + gvy[1] * dy, 1e-9);
+  }
+  EXPECT_EQ(children, 4);
+  const ParticleTotals after = particleTotals(ps);
+  EXPECT_NEAR(after.m, before.m, 1e-13 * before.m);
+  EXPECT_NEAR(after.px, before.px, 1e-13 * after.scale);
+  EXPECT_NEAR(after.py, before.py, 1e-13 * after.scale);
+  EXPECT_NEAR(after.lz, before.lz, 1e-12 * after.scale);  // Σ δ × S·δ = 0 for symmetric S
 }
 
 TEST(ParticleRefinement, MergeKeepsMassMomentumAndVolume) {
