@@ -25,7 +25,7 @@ namespace slamsph::fluid {
 /// p_h into a spurious force there. Above it p_h = 0 and nothing changes.
 struct HydrostaticReference {
   double level = -std::numeric_limits<double>::infinity();  ///< y_s; −∞ switches it off [m]
-  double rho0_g = 0.0;                                       ///< ρ0·g [Pa/m]
+  double rho0_g = 0.0;                                      ///< ρ0·g [Pa/m]
 
   /// Whether the hydrostatic part is taken out.
   bool on() const { return level > -std::numeric_limits<double>::infinity(); }

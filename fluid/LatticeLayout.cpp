@@ -51,4 +51,21 @@ void fillHalfDiscPolar(ParticleSet& ps, const TaitEos& eos, const LayoutParams& 
   }
 }
 
+void fillHalfDiscLattice(ParticleSet& ps, const TaitEos& eos, const LayoutParams& prm,
+                         double radius) {
+  const double dx = prm.h / prm.h_over_dx;
+  const double mass = eos.params().rho0 * dx * dx;
+  const double r_max = radius - 0.5 * dx;
+  const long n = std::lround(std::floor(radius / dx + 1e-9));
+  for (long j = 0; j < n; ++j) {
+    const double y = -(static_cast<double>(j) + 0.5) * dx;
+    for (long i = -n; i < n; ++i) {
+      const double x = (static_cast<double>(i) + 0.5) * dx;
+      if (x * x + y * y > r_max * r_max) continue;
+      ps.addFluid(x, y, 0.0, 0.0, hydrostaticDensity(eos, prm, y), prm.h, mass,
+                  static_cast<std::int64_t>(ps.fluidCount()));
+    }
+  }
+}
+
 }  // namespace slamsph::fluid

@@ -27,4 +27,12 @@ void fillRectangle(ParticleSet& ps, const TaitEos& eos, const LayoutParams& prm,
 /// ρ0 and the area each particle stands for; hydrostatic density below y = 0.
 void fillHalfDiscPolar(ParticleSet& ps, const TaitEos& eos, const LayoutParams& prm, double radius);
 
+/// Fills the lower half disc of centre (0, 0) and radius R with a Cartesian lattice of spacing
+/// Δx = h/(h/Δx): x = (i + ½)Δx, symmetric about x = 0, and y = −(j + ½)Δx, each node kept
+/// when it is at least Δx/2 inside the wall; masses ρ0·Δx², hydrostatic density below y = 0.
+/// The lattice that adaptive refinement splits into nested lattices of Δx/2, Δx/4, ... (a
+/// split's children fill their parent's cell), as the rings of the other layouts do not.
+void fillHalfDiscLattice(ParticleSet& ps, const TaitEos& eos, const LayoutParams& prm,
+                         double radius);
+
 }  // namespace slamsph::fluid

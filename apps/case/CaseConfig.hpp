@@ -21,9 +21,10 @@ struct FluidBlockConfig {
 
 /// How fluid particles are initially placed.
 enum class LayoutKind {
-  Blocks,         ///< Cartesian lattice in the `[[fluid.block]]` rectangles (rectangular tanks)
-  HalfDiscPolar,  ///< uniform polar rings filling the half-disc basin below y = 0
-  Graded          ///< Oger et al. 2006 §4.2: h0 near the impact point, then h_i = q^i·h0
+  Blocks,          ///< Cartesian lattice in the `[[fluid.block]]` rectangles (rectangular tanks)
+  HalfDiscPolar,   ///< uniform polar rings filling the half-disc basin below y = 0
+  Graded,          ///< Oger et al. 2006 §4.2: h0 near the impact point, then h_i = q^i·h0
+  HalfDiscLattice  ///< a Cartesian lattice filling the half-disc basin below y = 0
 };
 
 /// Density diffusion variant added to continuity (off by default, as in the paper).
@@ -70,7 +71,8 @@ struct FluidConfig {
   double growth = 1.03;                    ///< graded layout: ring-to-ring h ratio q, (38) [-]
   double refined_radius_m = 0.3;           ///< graded layout: radius of the constant-h0 zone [m]
   std::vector<FluidBlockConfig> blocks;    ///< used by LayoutKind::Blocks
-  int refinement_every = 10;               ///< steps between split/merge passes (`[[refinement]]`)
+  double lattice_h_m = 0.0;   ///< half-disc lattice: its h (0: h0_m), h0_m·2^k with zones [m]
+  int refinement_every = 10;  ///< steps between split/merge passes (`[[refinement]]`)
 };
 
 /// How ghost pressures are set (`physics.ghost_pressure`).

@@ -7,10 +7,11 @@
 namespace slamsph::app {
 namespace {
 
-constexpr std::array<std::pair<LayoutKind, std::string_view>, 3> kLayoutNames{{
+constexpr std::array<std::pair<LayoutKind, std::string_view>, 4> kLayoutNames{{
     {LayoutKind::Blocks, "blocks"},
     {LayoutKind::HalfDiscPolar, "half_disc_polar"},
     {LayoutKind::Graded, "graded"},
+    {LayoutKind::HalfDiscLattice, "half_disc_lattice"},
 }};
 
 constexpr std::array<std::pair<DensityDiffusion, std::string_view>, 2> kDiffusionNames{{

@@ -11,7 +11,7 @@
 
 namespace slamsph::app {
 
-/// Case-file name of a layout: "blocks", "half_disc_polar" or "graded".
+/// Case-file name of a layout: "blocks", "half_disc_polar", "graded" or "half_disc_lattice".
 std::string_view toString(LayoutKind layout);
 /// Case-file name of a density diffusion: "none" or "molteni_colagrossi".
 std::string_view toString(DensityDiffusion diffusion);

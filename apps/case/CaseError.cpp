@@ -1,6 +1,7 @@
 /// @file CaseError.cpp
 #include "apps/case/CaseError.hpp"
 
+#include <cstdio>
 #include <utility>
 
 namespace slamsph::app {
@@ -21,5 +22,11 @@ std::string formatCaseError(const CaseErrorInfo& info) {
 
 CaseError::CaseError(CaseErrorInfo info)
     : std::runtime_error(formatCaseError(info)), info_(std::move(info)) {}
+
+std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
 
 }  // namespace slamsph::app

@@ -35,4 +35,7 @@ class CaseError : public std::runtime_error {
   CaseErrorInfo info_;
 };
 
+/// `value` with 6 significant digits, for messages (`0.294338`, `1`).
+std::string shortNumber(double value);
+
 }  // namespace slamsph::app

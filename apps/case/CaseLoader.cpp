@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,7 @@
 
 #include <toml++/toml.h>
 
+#include "apps/case/CaseError.hpp"
 #include "apps/case/CaseOverrides.hpp"
 #include "apps/case/CaseSchema.hpp"
 #include "apps/case/CaseValidation.hpp"
@@ -79,6 +81,16 @@ FluidConfig readFluid(TableReader reader) {
 void checkFluidLayout(const FluidConfig& fluid, const TableReader& reader) {
   if (fluid.layout == LayoutKind::Blocks && fluid.blocks.empty()) {
     reader.fail("layout", "layout \"blocks\" needs at least one [[fluid.block]] table");
+  }
+  if (fluid.layout == LayoutKind::HalfDiscLattice && fluid.lattice_h_m > 0.0) {
+    const double levels = std::log2(fluid.lattice_h_m / fluid.h0_m);
+    if (levels < -1e-9 || std::abs(levels - std::round(levels)) > 1e-6) {
+      reader.fail("lattice_h_m",
+                  "expected h0_m times a power of two (h0_m = " + shortNumber(fluid.h0_m) + ": " +
+                      shortNumber(fluid.h0_m) + ", " + shortNumber(2.0 * fluid.h0_m) + ", " +
+                      shortNumber(4.0 * fluid.h0_m) + ", ...), got " +
+                      shortNumber(fluid.lattice_h_m));
+    }
   }
 }
 

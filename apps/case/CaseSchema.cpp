@@ -23,13 +23,19 @@ const std::vector<Key<FluidConfig>>& fluidKeys() {
              "initial particle placement: Cartesian lattice in the blocks; polar rings filling "
              "the half-disc basin below y = 0; or the graded layout of Oger et al. 2006 §4.2 "
              "(constant h0 within `refined_radius_m` of the impact point (0, 0), then rings with "
-             "h_i = growth^i·h0 out to the basin wall)"),
+             "h_i = growth^i·h0 out to the basin wall); or a Cartesian lattice of h = "
+             "`lattice_h_m` filling the half-disc basin below y = 0, which `[[refinement]]` "
+             "zones split into nested lattices (docs/refinement.md)"),
       number("growth", &S::growth, "–", closed(1.0, 1.5),
              "graded layout: ratio q of the smoothing lengths of successive rings, Oger et al. "
              "2006 (38)"),
       number("refined_radius_m", &S::refined_radius_m, "m", nonNegative(),
              "graded layout: radius of the constant-h0 zone around the impact point (0.3 m with "
              "h0 = 1.2 mm and R = 3.6 m gives the paper's ~200 000 particles)"),
+      number("lattice_h_m", &S::lattice_h_m, "m", nonNegative(),
+             "half-disc lattice: the lattice's smoothing length (0: `h0_m`). With "
+             "`[[refinement]]` zones a power-of-two multiple of `h0_m` (2, 4, 8, ...), so that "
+             "the zones split it down to exactly h0 at t = 0"),
       integer("refinement_every", &S::refinement_every, "–", atLeast(1.0),
               "with `[[refinement]]` zones: steps between two split/merge passes"),
   };

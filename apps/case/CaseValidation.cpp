@@ -30,13 +30,6 @@ using bodies::Vec2;
 
 using bodies::kDeg;
 
-/// `value` with 6 significant digits, for messages (`0.294338`, `1`).
-std::string shortNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 // ---- hulls and velocity files ----------------------------------------------------------------
 
 /// The hull of `body` in its own frame. A polygon CSV that cannot be read or is not a simple

@@ -147,6 +147,11 @@ double estimatedParticleCount(const CaseConfig& cfg) {
       return gradedCount(cfg);
     case LayoutKind::HalfDiscPolar:
       return polarCount(cfg);
+    case LayoutKind::HalfDiscLattice: {  // the lattice before any refinement zone splits it
+      const double h = cfg.fluid.lattice_h_m > 0.0 ? cfg.fluid.lattice_h_m : cfg.fluid.h0_m;
+      const double dx = h / cfg.fluid.h_over_dx;
+      return 0.5 * std::numbers::pi * cfg.tank.radius_m * cfg.tank.radius_m / (dx * dx);
+    }
   }
   return 0.0;
 }

@@ -156,6 +156,11 @@ fluid::ParticleSet initialParticles(const CaseConfig& cfg) {
       lp.surface_y = 0.0;
       fluid::fillHalfDiscPolar(ps, eos, lp, cfg.tank.radius_m);
       break;
+    case LayoutKind::HalfDiscLattice:
+      lp.surface_y = 0.0;
+      if (cfg.fluid.lattice_h_m > 0.0) lp.h = cfg.fluid.lattice_h_m;
+      fluid::fillHalfDiscLattice(ps, eos, lp, cfg.tank.radius_m);
+      break;
   }
   return ps;
 }

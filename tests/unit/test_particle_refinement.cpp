@@ -7,10 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <set>
 #include <vector>
 
+#include "fluid/LatticeLayout.hpp"
 #include "fluid/LimitedSlopes.hpp"
 #include "fluid/NeighbourList.hpp"
 #include "fluid/ParticleRefinement.hpp"
@@ -161,6 +163,48 @@ TEST(ParticleRefinement, ChildrenFollowTheParentsSlopesKeepingMomentumAndSpin) {
   EXPECT_NEAR(after.px, before.px, 1e-13 * after.scale);
   EXPECT_NEAR(after.py, before.py, 1e-13 * after.scale);
   EXPECT_NEAR(after.lz, before.lz, 1e-12 * after.scale);  // Σ δ × S·δ = 0 for symmetric S
+}
+
+TEST(ParticleRefinement, HalfDiscLatticeSplitsIntoTheLatticeOfHalfItsSpacing) {
+  // The half-disc lattice: inside the wall by Δx/2, symmetric about x = 0, masses tiling the
+  // half disc; one split of every particle gives nodes of the lattice of h/2 (a subset: the
+  // finer lattice also has nodes in the strip along the wall that the coarse one leaves).
+  const TaitEos eos({1000.0, 20.0, 7.0, 0.0});
+  const double radius = 0.5, h = 0.04, dx = h / 1.23;
+  LayoutParams lp;
+  lp.h = h;
+  lp.gravity = 0.0;
+  ParticleSet coarse, fine;
+  fillHalfDiscLattice(coarse, eos, lp, radius);
+  lp.h = 0.5 * h;
+  fillHalfDiscLattice(fine, eos, lp, radius);
+  double mass = 0.0, x_sum = 0.0;
+  for (std::size_t i = 0; i < coarse.fluidCount(); ++i) {
+    EXPECT_LE(std::hypot(coarse.x[i], coarse.y[i]), radius - 0.5 * dx + 1e-12);
+    EXPECT_LT(coarse.y[i], 0.0);
+    mass += coarse.m[i];
+    x_sum += coarse.x[i];
+  }
+  EXPECT_NEAR(x_sum, 0.0, 1e-12);  // symmetric about x = 0
+  // The lattice leaves a strip of about Δx/2 to a spacing along the curved wall unfilled.
+  const double area = 0.5 * std::numbers::pi * radius * radius;
+  EXPECT_GT(mass, 1000.0 * area * (1.0 - 1.5 * dx * std::numbers::pi * radius / area));
+  EXPECT_LT(mass, 1000.0 * area);
+  const std::size_t n = coarse.fluidCount();
+  refineParticles(coarse, std::vector<double>(n, 0.5 * h), std::vector<char>(n, 0), WallSet{},
+                  RefinementParams{});
+  ASSERT_EQ(coarse.fluidCount(), 4 * n);
+  std::set<std::pair<long, long>> nodes;  // the fine lattice's nodes, in units of 1e-9 m
+  for (std::size_t i = 0; i < fine.fluidCount(); ++i)
+    nodes.insert({std::lround(fine.x[i] * 1e9), std::lround(fine.y[i] * 1e9)});
+  for (std::size_t i = 0; i < coarse.fluidCount(); ++i) {
+    // A child nearer the wall than its own Δx/2 is not on the finer lattice: with the basin's
+    // wall in the WallSet the pass does not make it (the wall clearance).
+    if (std::hypot(coarse.x[i], coarse.y[i]) > radius - 0.25 * dx) continue;
+    EXPECT_TRUE(nodes.count({std::lround(coarse.x[i] * 1e9), std::lround(coarse.y[i] * 1e9)}))
+        << "child " << i << " at (" << coarse.x[i] << ", " << coarse.y[i] << ") off the lattice";
+    EXPECT_DOUBLE_EQ(coarse.m[i], fine.m[0]);
+  }
 }
 
 TEST(ParticleRefinement, MergeKeepsMassMomentumAndVolume) {
