@@ -245,6 +245,9 @@ bool FluidSolver::refine(double t, long step) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     target[i] = refinement_->targetH(ps_.x[i], ps_.y[i], t, walls_);
+  // The fluid at the hulls as the flow brought it, before this pass refines it.
+  counters_.hull_h_error =
+      std::max(counters_.hull_h_error, refinement_->hullBandHError(ps_, target, walls_));
   // A merge candidate may merge unless it is at a free surface: its kernel sum
   // Σ_j m_j/ρ_j W(x_ij, h_i) (the ghosts and list are those of this step's start) is below
   // refinement_surface_sum. The sums are taken for the candidates only.

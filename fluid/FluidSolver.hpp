@@ -93,6 +93,9 @@ struct FluidCounters {
   std::size_t shifts_capped = 0;       ///< shifts cut to their cap (ShiftingParams)
   std::size_t splits = 0;              ///< particles split into four (refinement)
   std::size_t merges = 0;              ///< pairs merged into one (refinement)
+  /// Largest |h/h_t − 1| of the fluid at a hull band's hull, over the passes
+  /// (RefinementField::hullBandHError) [-].
+  double hull_h_error = 0.0;
 };
 
 /// Fluid state, ghosts, neighbour list and rates; advanced by rk3Step().

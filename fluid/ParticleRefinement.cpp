@@ -50,9 +50,14 @@ std::size_t splitInto(const Row& r, const WallSet& walls, const RefinementParams
   }
   const double dx = hn / prm.h_over_dx, q = 0.25 * dx;
   const double ox[4] = {-q, q, -q, q}, oy[4] = {-q, -q, q, q};
+  // A child nearer a wall or hull than the clearance is moved to it along the wall's normal
+  // (a coarse particle beside a hull must split too); where that fails, the split is not done.
   const double margin = prm.wall_clearance * 0.5 * dx;  // the children's own Δx is dx/2
+  double cx[4], cy[4];
   for (int c = 0; c < 4; ++c) {
-    if (!clearOfWalls(walls, r.x + ox[c], r.y + oy[c], margin)) {
+    cx[c] = r.x + ox[c];
+    cy[c] = r.y + oy[c];
+    if (!clearOfWalls(walls, cx[c], cy[c], margin) && !walls.moveClear(cx[c], cy[c], margin)) {
       out.push_back(r);
       return 0;
     }
@@ -60,8 +65,8 @@ std::size_t splitInto(const Row& r, const WallSet& walls, const RefinementParams
   std::size_t splits = 1;
   for (int c = 0; c < 4; ++c) {
     Row child = r;
-    child.x = r.x + ox[c];
-    child.y = r.y + oy[c];
+    child.x = cx[c];
+    child.y = cy[c];
     reconstruct(child, ox[c], oy[c]);
     child.m = 0.25 * r.m;  // exact in binary: four children sum to the parent's mass
     child.id = c == 0 ? r.id : next_id++;

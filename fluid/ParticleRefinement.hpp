@@ -31,7 +31,8 @@ struct RefinementParams {
   double h_over_dx = 1.23;  ///< h/Δx of a particle at its natural h [-]
   double rho0 = 1000.0;     ///< reference density, for the natural h [kg/m³]
   /// A child or a merged particle must lie at least this many of its own Δx from every wall
-  /// and hull, else the operation is not done (a particle never starts inside a hull) [-].
+  /// and hull (a particle never starts inside a hull). A child nearer is moved out to it along
+  /// the wall's normal (WallSet::moveClear), else the split is not done; a merge is not done [-].
   double wall_clearance = 0.5;
 };
 

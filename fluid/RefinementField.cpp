@@ -43,4 +43,20 @@ double RefinementField::targetH(double x, double y, double t, const WallSet& wal
   return h;
 }
 
+double RefinementField::hullBandHError(const ParticleSet& ps, std::span<const double> target_h,
+                                       const WallSet& walls) const {
+  double worst = 0.0;
+  for (const RefinementZone& z : zones_) {
+    if (z.kind != RefinementZone::Kind::HullBand) continue;
+    const double reach = 2.0 * z.h_m;
+#pragma omp parallel for schedule(static) reduction(max : worst)
+    for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+      if (target_h[i] > z.h_m * (1.0 + 1e-9)) continue;  // outside the band
+      if (walls.hullDistance(z.hull, ps.x[i], ps.y[i]) >= reach) continue;
+      worst = std::max(worst, std::abs(ps.h[i] / z.h_m - 1.0));
+    }
+  }
+  return worst;
+}
+
 }  // namespace slamsph::fluid

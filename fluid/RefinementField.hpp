@@ -4,8 +4,10 @@
 /// space or travelling at a constant velocity, or a band around a hull), each with its target h,
 /// and a smooth rise between them, for adaptive particle refinement (ParticleRefinement.hpp).
 
+#include <span>
 #include <vector>
 
+#include "fluid/ParticleSet.hpp"
 #include "fluid/WallSet.hpp"
 
 namespace slamsph::fluid {
@@ -38,6 +40,11 @@ class RefinementField {
   RefinementField(std::vector<RefinementZone> zones, double h_max, double growth, double h_over_dx);
   /// Target h at (x, y) at time t [m]; `walls` places the hull bands.
   double targetH(double x, double y, double t, const WallSet& walls) const;
+  /// The resolution a body sees: the largest |h_i/h_z − 1| over the fluid rows within 2·h_z of
+  /// the hull of a hull band, h_z the band's h (rows whose `target_h` is above h_z, outside
+  /// every band, do not count); 0 without bands or rows there.
+  double hullBandHError(const ParticleSet& ps, std::span<const double> target_h,
+                        const WallSet& walls) const;
   /// The zones.
   const std::vector<RefinementZone>& zones() const { return zones_; }
   /// Slope s of the target h outside a zone [-].

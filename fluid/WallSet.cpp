@@ -326,6 +326,36 @@ bool WallSet::mayCross(double x, double y, double margin) const {
   return false;
 }
 
+bool WallSet::moveClear(double& x, double& y, double margin) const {
+  for (int sweep = 0; sweep < 2; ++sweep) {
+    for (const Wall& w : walls_) {
+      if (w.hull >= 0) continue;
+      const double d = w.op.signedDistance(x, y);
+      if (d >= margin) continue;
+      double nx = w.op.nx, ny = w.op.ny;  // into the fluid
+      if (w.op.kind == MirrorOp::Kind::Circle) {
+        const double cx = w.op.px - x, cy = w.op.py - y, r = std::hypot(cx, cy);
+        if (!(r > 0.0)) return false;
+        nx = cx / r;
+        ny = cy / r;
+      }
+      x += (margin - d) * nx;
+      y += (margin - d) * ny;
+    }
+    for (const Hull& hull : hulls_) {
+      const double gx = x - hull.motion.pose.x, gy = y - hull.motion.pose.y;
+      const double r = hull.radius + margin;
+      if (gx * gx + gy * gy > r * r) continue;  // bounding circle about G
+      const bodies::ClosestPoint cp = hull.polygon.closestPoint(hull.motion.pose.toBody({x, y}));
+      if (cp.signed_distance >= margin) continue;
+      const bodies::Vec2 n = hull.motion.pose.rotate(cp.normal);
+      x += (margin - cp.signed_distance) * n.x;
+      y += (margin - cp.signed_distance) * n.y;
+    }
+  }
+  return !mayCross(x, y, margin * (1.0 - 1e-9));
+}
+
 double WallSet::hullDepth(int k, double x, double y) const {
   if (!insideHull(k, x, y)) return 0.0;
   const Hull& hull = hulls_[static_cast<std::size_t>(k)];

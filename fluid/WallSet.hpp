@@ -88,6 +88,10 @@ class WallSet {
   /// by less than `margin` can then not get behind a wall or into a hull. Cheap enough to run
   /// on every particle at each list build.
   bool mayCross(double x, double y, double margin) const;
+  /// Moves (x, y), where it is nearer than `margin` to a fixed wall or a hull (or behind it),
+  /// along that wall's normal to `margin` in front of it (two sweeps, for a corner). Returns
+  /// whether the point is then clear of everything by `margin` (mayCross false).
+  bool moveClear(double& x, double& y, double margin) const;
   /// Share of the image (gx, gy) through primitive `first` (and `second` at a concave corner,
   /// else −1) that counts, in [0, 1]: 1 where that primitive (or that corner) is the nearest
   /// part of its hull, inside the hull, 0 elsewhere; on the bisector with another face of the

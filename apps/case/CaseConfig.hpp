@@ -71,7 +71,7 @@ struct FluidConfig {
   double growth = 1.03;                    ///< graded layout: ring-to-ring h ratio q, (38) [-]
   double refined_radius_m = 0.3;           ///< graded layout: radius of the constant-h0 zone [m]
   std::vector<FluidBlockConfig> blocks;    ///< used by LayoutKind::Blocks
-  double lattice_h_m = 0.0;   ///< half-disc lattice: its h (0: h0_m), h0_m·2^k with zones [m]
+  double lattice_h_m = 0.0;   ///< blocks, half-disc lattice: their h (0: h0_m), h0_m·2^k [m]
   int refinement_every = 10;  ///< steps between split/merge passes (`[[refinement]]`)
 };
 

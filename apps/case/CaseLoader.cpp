@@ -82,7 +82,8 @@ void checkFluidLayout(const FluidConfig& fluid, const TableReader& reader) {
   if (fluid.layout == LayoutKind::Blocks && fluid.blocks.empty()) {
     reader.fail("layout", "layout \"blocks\" needs at least one [[fluid.block]] table");
   }
-  if (fluid.layout == LayoutKind::HalfDiscLattice && fluid.lattice_h_m > 0.0) {
+  if (fluid.layout != LayoutKind::Graded && fluid.layout != LayoutKind::HalfDiscPolar &&
+      fluid.lattice_h_m > 0.0) {
     const double levels = std::log2(fluid.lattice_h_m / fluid.h0_m);
     if (levels < -1e-9 || std::abs(levels - std::round(levels)) > 1e-6) {
       reader.fail("lattice_h_m",

@@ -33,9 +33,9 @@ const std::vector<Key<FluidConfig>>& fluidKeys() {
              "graded layout: radius of the constant-h0 zone around the impact point (0.3 m with "
              "h0 = 1.2 mm and R = 3.6 m gives the paper's ~200 000 particles)"),
       number("lattice_h_m", &S::lattice_h_m, "m", nonNegative(),
-             "half-disc lattice: the lattice's smoothing length (0: `h0_m`). With "
-             "`[[refinement]]` zones a power-of-two multiple of `h0_m` (2, 4, 8, ...), so that "
-             "the zones split it down to exactly h0 at t = 0"),
+             "blocks and half-disc lattice: the lattice's smoothing length (0: `h0_m`), a "
+             "power-of-two multiple of `h0_m` (1, 2, 4, 8, ...), so that `[[refinement]]` zones "
+             "split it down to exactly h0 at t = 0"),
       integer("refinement_every", &S::refinement_every, "–", atLeast(1.0),
               "with `[[refinement]]` zones: steps between two split/merge passes"),
   };

@@ -136,8 +136,9 @@ std::string describeDuration(double s) {
 
 double estimatedParticleCount(const CaseConfig& cfg) {
   switch (cfg.fluid.layout) {
-    case LayoutKind::Blocks: {
-      const double dx = cfg.fluid.h0_m / cfg.fluid.h_over_dx;
+    case LayoutKind::Blocks: {  // the lattice before any refinement zone splits it
+      const double h = cfg.fluid.lattice_h_m > 0.0 ? cfg.fluid.lattice_h_m : cfg.fluid.h0_m;
+      const double dx = h / cfg.fluid.h_over_dx;
       double n = 0.0;
       for (const FluidBlockConfig& b : cfg.fluid.blocks)
         n += roundedCount(b.x_max_m - b.x_min_m, dx) * roundedCount(b.y_max_m - b.y_min_m, dx);

@@ -64,6 +64,7 @@ void ReportOutput::fill(RunContext& c, double wall) {
   if (!f.params().refinement_zones.empty()) {
     fig.extra_numbers["refinement_splits"] = static_cast<double>(n.splits);
     fig.extra_numbers["refinement_merges"] = static_cast<double>(n.merges);
+    fig.extra_numbers["refinement_hull_h_error"] = n.hull_h_error;
   }
   fig.extra_numbers["particle_force_evaluations_per_s"] =
       segment > 0.0 ? n.particle_evaluations / segment : 0.0;

@@ -1,6 +1,7 @@
 /// Hard cases stay stable: a flat impact, jets leaving the domain, a fall past the
-/// knuckles, a long hydrostatic run on the graded layout and a body carried close to the tank
-/// bottom (cases/stability/*.toml, coarse enough for CI). Each run must complete, stay finite,
+/// knuckles, a long hydrostatic run on the graded layout, a body carried close to the tank
+/// bottom and a cylinder sinking with refinement following it (cases/stability/*.toml, coarse
+/// enough for CI). Each run must complete, stay finite,
 /// keep its density in a band, keep every particle out of the hulls and inside the tank,
 /// conserve mass and not gain energy. The checks read only the run's output (fields.h5,
 /// bodies.csv, energy.csv, run.json) and rebuild the hulls from the case geometry.
@@ -21,12 +22,11 @@
 #include <string>
 #include <vector>
 
+#include "apps/case/BodyGeometry.hpp"
 #include "apps/case/CaseConfig.hpp"
 #include "apps/case/CaseLoader.hpp"
 #include "apps/io/FieldWriter.hpp"
 #include "bodies/HullPolygon.hpp"
-#include "bodies/HullShapes.hpp"
-#include "bodies/MassProperties.hpp"
 #include "bodies/Pose2.hpp"
 
 namespace {
@@ -35,8 +35,6 @@ namespace fs = std::filesystem;
 using slamsph::bodies::HullPolygon;
 using slamsph::bodies::Pose2;
 using slamsph::bodies::Vec2;
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 /// What a hard case is run with and the bounds its run must keep.
 struct HardCase {
@@ -73,7 +71,9 @@ struct Figures {
   long removed = 0;
   double removed_mass = 0.0;
   double wall_push_outs = 0.0;
-  Table bodies;  ///< bodies.csv (empty without bodies)
+  double hull_h_error = 0.0;          ///< run.json refinement_hull_h_error (refinement zones only)
+  double splits = 0.0, merges = 0.0;  ///< run.json refinement_splits, refinement_merges
+  Table bodies;                       ///< bodies.csv (empty without bodies)
   slamsph::app::CaseConfig cfg;
 };
 
@@ -103,18 +103,11 @@ bool allFinite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
 
-/// The hull of a wedge body in its body frame (origin at G), built from the case geometry with
-/// bodies/HullShapes (keel at the origin of the shape frame), G = cog_m or the centroid.
+/// The hull of a body in its body frame (origin at G), built from the case geometry as the
+/// solver builds it (apps/case/BodyGeometry).
 HullPolygon hullAboutG(const slamsph::app::BodyConfig& b) {
-  slamsph::bodies::WedgeParams w;
-  w.deadrise_rad = b.hull.wedge.deadrise_deg * kDeg;
-  if (b.hull.wedge.port_deadrise_deg > 0.0)
-    w.port_deadrise_rad = b.hull.wedge.port_deadrise_deg * kDeg;
-  w.half_breadth_m = b.hull.wedge.half_breadth_m;
-  w.side_height_m = b.hull.wedge.side_height_m;
-  const HullPolygon shape = slamsph::bodies::makeWedge(w);
-  const Vec2 g = b.cog_given ? Vec2{b.cog_x_m, b.cog_y_m} : slamsph::bodies::polygonCentroid(shape);
-  return shape.translated(-g);
+  const HullPolygon shape = slamsph::app::hullInShapeFrame(b);
+  return shape.translated(-slamsph::app::centreOfGravity(b, shape));
 }
 
 /// Index of the bodies.csv row at time t (rows and snapshots are written at the same step).
@@ -163,6 +156,9 @@ Figures runAndCheck(const HardCase& c) {
   f.removed = std::lround(jsonNumber(json, "particles_removed"));
   f.removed_mass = jsonNumber(json, "particles_removed_mass_kg");
   f.wall_push_outs = jsonNumber(json, "wall_push_outs");
+  f.hull_h_error = jsonNumber(json, "refinement_hull_h_error");
+  f.splits = jsonNumber(json, "refinement_splits");
+  f.merges = jsonNumber(json, "refinement_merges");
   EXPECT_TRUE(std::isfinite(f.removed_mass));
   if (!fs::exists(out + "/case.toml") || !fs::exists(out + "/fields.h5")) {
     ADD_FAILURE() << "no output in " << out;
@@ -454,4 +450,30 @@ TEST(HardCases, LightWedgeNearTheTankBottom) {
   ::testing::Test::RecordProperty("min_keel_clearance_m", std::to_string(clearance));
   EXPECT_GT(clearance, 0.0) << "the keel went through the bottom";
   EXPECT_LT(clearance, 6.0 * f.cfg.fluid.h0_m) << "the keel did not get within a few h0";
+}
+
+TEST(HardCases, CylinderSinksWithTheRefinementFollowingIt) {
+  HardCase c;
+  c.tag = "cylinder_sinking";
+  c.file = "cylinder_sinking_refined.toml";
+  // A slow flow (≲ 0.6 m/s at c0 = 20 m/s): ρ/ρ0 within 0.996-1.018 measured.
+  c.rho_min_ratio = 0.95;
+  c.rho_max_ratio = 1.06;
+  c.hull_depth_tol_over_h = kHullDepthTolOverH;
+  c.wall_tol_over_h0 = kWallTolOverH0;
+  // The sinking releases 5.4 J/m of potential energy, which viscosity and δ-SPH dissipate
+  // (-5.0 J/m at the end, no excess measured); a split adds its strain share of kinetic energy,
+  // of order (Δx/4·|∇v|/|v|)² of the local flow's: 0.05 J/m is far above it.
+  c.energy_tol_j = 0.05;
+  const Figures f = runAndCheck(c);
+  // It travels: G at least three diameters below where it started.
+  const auto& yg = column(f, 0, "y");
+  EXPECT_LT(yg.back(), yg.front() - 3.0 * 0.1) << "the cylinder did not sink three diameters";
+  // The resolution follows it: the fluid within 2 h0 of the hull has h within 5 % of h0 at
+  // every pass, as the issue asks (a coarse particle left beside the hull would be at 2-8 h0).
+  EXPECT_LE(f.hull_h_error, 0.05);
+  EXPECT_GT(f.splits, 500.0);  // splits ahead of the body, merges in its wake
+  EXPECT_GT(f.merges, 500.0);
+  std::printf("cylinder: sank %.3f m, hull h error %.4f, %.0f splits, %.0f merges\n",
+              yg.front() - yg.back(), f.hull_h_error, f.splits, f.merges);
 }

@@ -239,7 +239,8 @@ TEST(ParticleRefinement, MergeKeepsMassMomentumAndVolume) {
 }
 
 TEST(ParticleRefinement, PutsNothingInsideAHullOrBehindAWall) {
-  // Coarse particles around a square hull and next to a tank floor, split towards h/8.
+  // Coarse particles around a square hull (rotated) and next to a tank floor and wall, split
+  // towards h/8: the rows along the walls split too, their children moved clear.
   WallSet walls = WallSet::rectangularTank(1.0, 1.0);
   const int k = walls.addHull({{-0.05, -0.05}, {0.05, -0.05}, {0.05, 0.05}, {-0.05, 0.05}},
                               {{0.5, 0.3, 0.3}, {0.0, 0.0, 0.0}});
@@ -252,24 +253,26 @@ TEST(ParticleRefinement, PutsNothingInsideAHullOrBehindAWall) {
         ps.addFluid(x, y, 0, 0, 1000, kH, 1000 * kDx * kDx, id++);
     }
   }
-  const std::vector<double> target(ps.fluidCount(), kH / 8.0);
-  const std::vector<char> no(ps.fluidCount(), 0);
+  const std::size_t n0 = ps.fluidCount();
+  const std::vector<double> target(n0, kH / 8.0);
+  const std::vector<char> no(n0, 0);
   const RefinementParams prm;
   const RefinementStats st = refineParticles(ps, target, no, walls, prm);
-  EXPECT_GT(st.splits, 1000u);
+  EXPECT_EQ(st.splits, 21 * n0);
   std::size_t left_coarse = 0;
   for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
     const double dx = ps.h[i] / prm.h_over_dx;
     EXPECT_GT(walls.hullDistance(k, ps.x[i], ps.y[i]), 0.0) << "a particle inside the hull";
     EXPECT_GT(ps.y[i], 0.0) << "a particle below the floor";
     EXPECT_GT(ps.x[i], 0.0) << "a particle behind the left wall";
-    // Each row is at least wall_clearance of its own Δx clear of every wall, or it is a
-    // parent that kept its size because its children would not have been.
+    // Each row is at least wall_clearance of its own Δx clear of every wall (less round-off):
+    // a child that would not be is moved out to it, so the rows along the walls split too.
     if (ps.h[i] > 0.5 * kH) ++left_coarse;
-    EXPECT_FALSE(walls.mayCross(ps.x[i], ps.y[i], 0.5 * prm.wall_clearance * dx) && ps.h[i] < kH)
+    EXPECT_FALSE(walls.mayCross(ps.x[i], ps.y[i], (1.0 - 1e-9) * prm.wall_clearance * dx))
         << "a child too near a wall at (" << ps.x[i] << ", " << ps.y[i] << ")";
   }
-  EXPECT_GT(left_coarse, 0u);  // the first row along the walls stays coarse
+  EXPECT_EQ(left_coarse, 0u);
+  EXPECT_EQ(ps.fluidCount(), 64 * n0);  // every particle split three times, into 64
 }
 
 TEST(ParticleRefinement, SmoothingLengthFollowsTheTargetWithinItsBounds) {
