@@ -248,33 +248,11 @@ bool FluidSolver::refine(double t, long step) {
   // The fluid at the hulls as the flow brought it, before this pass refines it.
   counters_.hull_h_error =
       std::max(counters_.hull_h_error, refinement_->hullBandHError(ps_, target, walls_));
-  // A merge candidate may merge unless it is at a free surface: its kernel sum
-  // Σ_j m_j/ρ_j W(x_ij, h_i) (the ghosts and list are those of this step's start) is below
-  // refinement_surface_sum. The sums are taken for the candidates only.
-  std::vector<char> may_merge(n, 0);
-  const std::vector<std::uint32_t>& off = nl_.offsets();
-  const std::vector<std::uint32_t>& nbr = nl_.neighbours();
-  const ShepardEvaluator shepard{ps_.x.data(), ps_.y.data(), ps_.rho.data(),
-                                 ps_.h.data(), ps_.m.data(), nullptr};
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!(naturalH(ps_.m[i], prm_.refinement) < prm_.refinement.merge_below * target[i])) continue;
-    double sum = shepard.begin(i);
-    for (std::uint32_t k = off[i]; k < off[i + 1]; ++k)
-      shepard.pair(i, nbr[k], sum);
-    may_merge[i] = sum >= prm_.refinement_surface_sum;
-  }
-  // A row that will split gets the slopes its children are reconstructed along.
-  std::vector<FieldSlopes> slopes(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double hn = naturalH(ps_.m[i], prm_.refinement);
-    if (!(hn > prm_.refinement.split_above * target[i])) continue;
-    const double child_offset = std::sqrt(2.0) * 0.25 * hn / prm_.h_over_dx;  // |(±Δx/4, ±Δx/4)|
-    slopes[i] = limitedSlopes(ps_, nl_, i, child_offset);
-  }
+  // The merge flags and the split slopes, from the ghosts and list of this step's start.
+  const RefinementInputs in =
+      refinementInputs(ps_, nl_, target, prm_.refinement, prm_.refinement_surface_sum);
   const RefinementStats st =
-      refineParticles(ps_, target, may_merge, walls_, prm_.refinement, slopes);
+      refineParticles(ps_, target, in.may_merge, walls_, prm_.refinement, in.slopes);
   counters_.splits += st.splits;
   counters_.merges += st.merges;
   if (st.splits == 0 && st.merges == 0 && st.resized == 0) return false;

@@ -8,6 +8,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "fluid/ShepardEvaluator.hpp"
+
 namespace slamsph::fluid {
 
 namespace {
@@ -217,6 +219,31 @@ Row mergedRow(const Row& ra, const Row& rb) {
 }
 
 }  // namespace
+
+RefinementInputs refinementInputs(const ParticleSet& ps, const NeighbourList& nl,
+                                  std::span<const double> target_h, const RefinementParams& prm,
+                                  double surface_sum) {
+  const std::size_t n = ps.fluidCount();
+  RefinementInputs in{std::vector<char>(n, 0), std::vector<FieldSlopes>(n)};
+  const std::vector<std::uint32_t>& off = nl.offsets();
+  const std::vector<std::uint32_t>& nbr = nl.neighbours();
+  const ShepardEvaluator shepard{ps.x.data(), ps.y.data(), ps.rho.data(),
+                                 ps.h.data(), ps.m.data(), nullptr};
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double hn = naturalH(ps.m[i], prm);
+    if (hn > prm.split_above * target_h[i]) {
+      const double reach = std::sqrt(2.0) * 0.25 * hn / prm.h_over_dx;
+      in.slopes[i] = limitedSlopes(ps, nl, i, reach);
+    } else if (hn < prm.merge_below * target_h[i]) {
+      double sum = shepard.begin(i);
+      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k)
+        shepard.pair(i, nbr[k], sum);
+      in.may_merge[i] = sum >= surface_sum;
+    }
+  }
+  return in;
+}
 
 RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_h,
                                 std::span<const char> may_merge, const WallSet& walls,

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <vector>
 
 #include "fluid/LimitedSlopes.hpp"
+#include "fluid/NeighbourList.hpp"
 #include "fluid/ParticleSet.hpp"
 #include "fluid/WallSet.hpp"
 
@@ -41,6 +43,23 @@ struct RefinementParams {
 inline double naturalH(double m, const RefinementParams& prm) {
   return prm.h_over_dx * std::sqrt(m / prm.rho0);
 }
+
+/// What a pass needs of the neighbourhoods (ParticleRefinement's inputs besides the targets).
+struct RefinementInputs {
+  /// Merge candidates that may merge: not at a free surface, their kernel sum
+  /// Σ_j m_j/ρ_j W(x_ij, h_i) at least `surface_sum`; 0 for every other row.
+  std::vector<char> may_merge;
+  /// The slopes (limitedSlopes) of the rows that will split, over the reach of their children
+  /// (|(±Δx/4, ±Δx/4)|); zero for every other row.
+  std::vector<FieldSlopes> slopes;
+};
+
+/// RefinementInputs of the fluid rows of `ps` for the targets `target_h`, from the Verlet
+/// neighbours `nl` (fluid and ghosts); each only for the rows that need it, row by row in
+/// parallel (each row's sums in a fixed order: independent of the thread count).
+RefinementInputs refinementInputs(const ParticleSet& ps, const NeighbourList& nl,
+                                  std::span<const double> target_h, const RefinementParams& params,
+                                  double surface_sum);
 
 /// What one pass did.
 struct RefinementStats {
