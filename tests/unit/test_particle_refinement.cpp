@@ -1,8 +1,10 @@
 /// Adaptive particle refinement: the target-h field grades as the paper's layout does and
 /// follows moving zones and hulls; a split and a merge keep mass and linear momentum to
 /// round-off (a split also angular momentum), children fill their parent's cell, nothing is
-/// placed inside a hull or across a wall, identifiers stay unique, and h follows the target
-/// within the bounds of each particle's mass.
+/// placed inside a hull or across a wall (a child too near one is moved clear, which
+/// WallSet::moveClear does exactly), identifiers stay unique, and h follows the target within
+/// the bounds of each particle's mass. Children follow their parent's slopes (exact for a linear
+/// field) and the half-disc lattice splits into the lattice of half its spacing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -310,4 +312,34 @@ TEST(ParticleRefinement, MergedParticleDoesNotLandOnAnother) {
   const std::vector<char> both{1, 1};
   EXPECT_EQ(refineParticles(two, {target.data(), 2}, both, WallSet{}, RefinementParams{}).merges,
             1u);
+}
+
+TEST(WallSet, MoveClearPutsAPointAtTheClearanceOfWallsAndHulls) {
+  WallSet tank = WallSet::rectangularTank(1.0, 1.0);
+  const double margin = 0.02;
+  double x = 0.3, y = -0.01;  // behind the floor
+  EXPECT_TRUE(tank.moveClear(x, y, margin));
+  EXPECT_DOUBLE_EQ(x, 0.3);
+  EXPECT_NEAR(y, margin, 1e-15);
+  x = -0.005, y = 0.005;  // behind the corner of the floor and the left wall
+  EXPECT_TRUE(tank.moveClear(x, y, margin));
+  EXPECT_NEAR(x, margin, 1e-15);
+  EXPECT_NEAR(y, margin, 1e-15);
+  // Inside a square hull, nearest its top face: out through that face, `margin` above it.
+  const int k = tank.addHull({{-0.05, -0.05}, {0.05, -0.05}, {0.05, 0.05}, {-0.05, 0.05}},
+                             {{0.5, 0.5, 0.0}, {0.0, 0.0, 0.0}});
+  x = 0.5, y = 0.54;
+  EXPECT_TRUE(tank.moveClear(x, y, margin));
+  EXPECT_NEAR(tank.hullDistance(k, x, y), margin, 1e-12);
+  EXPECT_NEAR(x, 0.5, 1e-15);
+  // Near the circular wall of a basin: moved radially to `margin` inside it.
+  const WallSet basin = WallSet::halfDiscBasin(1.0);
+  x = 0.0, y = -0.995;
+  EXPECT_TRUE(basin.moveClear(x, y, margin));
+  EXPECT_NEAR(std::hypot(x, y), 1.0 - margin, 1e-12);
+  // Already clear: not moved.
+  x = 0.1, y = -0.5;
+  EXPECT_TRUE(basin.moveClear(x, y, margin));
+  EXPECT_EQ(x, 0.1);
+  EXPECT_EQ(y, -0.5);
 }
