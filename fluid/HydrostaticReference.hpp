@@ -19,6 +19,7 @@ namespace slamsph::fluid {
 /// rest away from hydrostatic equilibrium where the spacing steps by a factor 2 (at a split or
 /// merge front of adaptive refinement), with a force of order P/(ρ h). The pair term is still
 /// antisymmetric, so the pair sums keep momentum; the added term is a body force, like gravity.
+/// The hull loads (the sampled pressure and the ghost estimate) still read the whole pressure.
 ///
 /// The level must be the lowest free surface of the scene: below it, a free surface (a cavity,
 /// a lower block of water) would carry P = 0 but p_h > 0, and the truncated kernel would turn
