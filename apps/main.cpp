@@ -16,6 +16,7 @@
 #include "apps/case/CaseLoader.hpp"
 #include "apps/io/Version.hpp"
 #include "apps/run/CostEstimate.hpp"
+#include "apps/run/RefinementAdvice.hpp"
 #include "apps/run/ResolutionAdvisor.hpp"
 #include "apps/run/RunFolder.hpp"
 #include "apps/run/Simulation.hpp"
@@ -200,13 +201,15 @@ slamsph::app::CostEstimate printCost(const CommandLine& cl, const slamsph::app::
   return measured;
 }
 
-/// Prints the resolution advice of each body that enters the water (warnings to stderr).
+/// Prints the resolution advice of each body that enters the water, and the refinement zones'
+/// warnings (warnings to stderr).
 void printAdvice(const slamsph::app::CaseConfig& cfg, const slamsph::app::CostEstimate& cost) {
   namespace app = slamsph::app;
   const app::AdviceText text = app::describeAdvice(cfg, app::adviseResolution(cfg, cost));
   std::printf("\n%s", text.lines.c_str());
   std::fflush(stdout);
   std::fputs(text.warnings.c_str(), stderr);
+  std::fputs(app::refinementWarnings(cfg).c_str(), stderr);
 }
 
 int check(const CommandLine& cl) {

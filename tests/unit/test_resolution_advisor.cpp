@@ -2,7 +2,8 @@
 /// The resolution advisor (apps/run/ResolutionAdvisor.hpp): Wagner's wedge scales against a
 /// quadrature of Wagner's condition, the keel and contact time of bodies against their geometry
 /// and free fall, the accuracy map's coefficients against the fit tools/accuracy_map.py wrote, and
-/// the proposal against a brute-force search of the candidates.
+/// the proposal against a brute-force search of the candidates; and the refinement zones'
+/// warnings (rings, or a zone's h off the lattice's levels).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,7 @@
 #include "apps/run/AccuracyMap.hpp"
 #include "apps/run/CostEstimate.hpp"
 #include "apps/run/EntryKinematics.hpp"
+#include "apps/run/RefinementAdvice.hpp"
 #include "apps/run/ResolutionAdvisor.hpp"
 #include "bodies/WagnerWedge.hpp"
 
@@ -222,3 +224,21 @@ TEST(ResolutionAdvisor, ProposalIsTheCheapestCandidateWithinTheBounds) {
 
 }  // namespace
 }  // namespace slamsph::app
+
+TEST(RefinementAdvice, WarnsOfRingsAndOfZonesOffTheLatticesLevels) {
+  slamsph::app::CaseConfig cfg;
+  EXPECT_EQ(slamsph::app::refinementWarnings(cfg), "");  // no zones, nothing to say
+  slamsph::app::RefinementZoneConfig band;
+  band.zone = slamsph::app::RefinementZoneKind::HullBand;
+  band.h_m = 0.002;
+  band.band_m = 0.06;
+  cfg.refinement = {band};
+  cfg.fluid.h0_m = 0.002;
+  cfg.fluid.layout = slamsph::app::LayoutKind::Graded;  // rings: children do not fit
+  EXPECT_NE(slamsph::app::refinementWarnings(cfg).find("half_disc_lattice"), std::string::npos);
+  cfg.fluid.layout = slamsph::app::LayoutKind::HalfDiscLattice;
+  cfg.fluid.lattice_h_m = 0.064;  // 32·h_m: the band gets h_m exactly
+  EXPECT_EQ(slamsph::app::refinementWarnings(cfg), "");
+  cfg.refinement[0].h_m = 0.003;  // 64/3 mm: the band's particles at 4 mm
+  EXPECT_NE(slamsph::app::refinementWarnings(cfg).find("refinement[0]"), std::string::npos);
+}

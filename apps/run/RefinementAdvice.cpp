@@ -1,0 +1,37 @@
+/// @file RefinementAdvice.cpp
+#include "apps/run/RefinementAdvice.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "apps/case/CaseEnums.hpp"
+
+namespace slamsph::app {
+
+std::string refinementWarnings(const CaseConfig& cfg) {
+  std::string out;
+  if (cfg.refinement.empty()) return out;
+  char line[512];
+  if (cfg.fluid.layout == LayoutKind::Graded || cfg.fluid.layout == LayoutKind::HalfDiscPolar) {
+    std::snprintf(line, sizeof line,
+                  "warning: [[refinement]] zones split the rings of layout \"%s\", whose children "
+                  "do not fit their neighbours': use layout \"half_disc_lattice\" (or \"blocks\") "
+                  "with fluid.lattice_h_m = h0_m times a power of two (docs/refinement.md)\n",
+                  std::string(toString(cfg.fluid.layout)).c_str());
+    out += line;
+    return out;
+  }
+  const double lattice_h = cfg.fluid.lattice_h_m > 0.0 ? cfg.fluid.lattice_h_m : cfg.fluid.h0_m;
+  for (std::size_t i = 0; i < cfg.refinement.size(); ++i) {
+    const double levels = std::log2(lattice_h / cfg.refinement[i].h_m);
+    if (levels > -1e-9 && std::abs(levels - std::round(levels)) <= 1e-6) continue;
+    std::snprintf(line, sizeof line,
+                  "warning: refinement[%zu]: h_m = %g m is not the lattice's h (%g m) over a power "
+                  "of two: its particles will have h between h_m and 1.5·h_m\n",
+                  i, cfg.refinement[i].h_m, lattice_h);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace slamsph::app
