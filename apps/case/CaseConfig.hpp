@@ -3,6 +3,7 @@
 /// The resolved contents of a case file: plain data, every default filled in.
 /// Every key is documented in docs/case-format.md; the loader (CaseLoader) validates it.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,19 @@ struct FluidConfig {
   double lattice_h_m = 0.0;   ///< blocks, half-disc lattice: their h (0: h0_m), h0_m·2^k [m]
   int refinement_every = 10;  ///< steps between split/merge passes (`[[refinement]]`)
 };
+
+/// The smoothing length of the initial lattice of the blocks and half-disc-lattice layouts:
+/// `lattice_h_m`, or h0 when it is 0 [m].
+inline double latticeH(const FluidConfig& fluid) {
+  return fluid.lattice_h_m > 0.0 ? fluid.lattice_h_m : fluid.h0_m;
+}
+
+/// Whether `ratio` is 1, 2, 4, 8, ... (to 10⁻⁶ in its base-2 logarithm): a lattice of h splits
+/// into one of h/ratio exactly.
+inline bool isPowerOfTwo(double ratio) {
+  const double levels = std::log2(ratio);
+  return levels > -1e-9 && std::abs(levels - std::round(levels)) <= 1e-6;
+}
 
 /// How ghost pressures are set (`physics.ghost_pressure`).
 enum class GhostPressureRule {

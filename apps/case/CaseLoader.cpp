@@ -84,8 +84,7 @@ void checkFluidLayout(const FluidConfig& fluid, const TableReader& reader) {
   }
   if (fluid.layout != LayoutKind::Graded && fluid.layout != LayoutKind::HalfDiscPolar &&
       fluid.lattice_h_m > 0.0) {
-    const double levels = std::log2(fluid.lattice_h_m / fluid.h0_m);
-    if (levels < -1e-9 || std::abs(levels - std::round(levels)) > 1e-6) {
+    if (!isPowerOfTwo(fluid.lattice_h_m / fluid.h0_m)) {
       reader.fail("lattice_h_m",
                   "expected h0_m times a power of two (h0_m = " + shortNumber(fluid.h0_m) + ": " +
                       shortNumber(fluid.h0_m) + ", " + shortNumber(2.0 * fluid.h0_m) + ", " +

@@ -137,8 +137,7 @@ std::string describeDuration(double s) {
 double estimatedParticleCount(const CaseConfig& cfg) {
   switch (cfg.fluid.layout) {
     case LayoutKind::Blocks: {  // the lattice before any refinement zone splits it
-      const double h = cfg.fluid.lattice_h_m > 0.0 ? cfg.fluid.lattice_h_m : cfg.fluid.h0_m;
-      const double dx = h / cfg.fluid.h_over_dx;
+      const double dx = latticeH(cfg.fluid) / cfg.fluid.h_over_dx;
       double n = 0.0;
       for (const FluidBlockConfig& b : cfg.fluid.blocks)
         n += roundedCount(b.x_max_m - b.x_min_m, dx) * roundedCount(b.y_max_m - b.y_min_m, dx);
@@ -149,8 +148,7 @@ double estimatedParticleCount(const CaseConfig& cfg) {
     case LayoutKind::HalfDiscPolar:
       return polarCount(cfg);
     case LayoutKind::HalfDiscLattice: {  // the lattice before any refinement zone splits it
-      const double h = cfg.fluid.lattice_h_m > 0.0 ? cfg.fluid.lattice_h_m : cfg.fluid.h0_m;
-      const double dx = h / cfg.fluid.h_over_dx;
+      const double dx = latticeH(cfg.fluid) / cfg.fluid.h_over_dx;
       return 0.5 * std::numbers::pi * cfg.tank.radius_m * cfg.tank.radius_m / (dx * dx);
     }
   }

@@ -1,7 +1,6 @@
 /// @file RefinementAdvice.cpp
 #include "apps/run/RefinementAdvice.hpp"
 
-#include <cmath>
 #include <cstdio>
 
 #include "apps/case/CaseEnums.hpp"
@@ -21,10 +20,9 @@ std::string refinementWarnings(const CaseConfig& cfg) {
     out += line;
     return out;
   }
-  const double lattice_h = cfg.fluid.lattice_h_m > 0.0 ? cfg.fluid.lattice_h_m : cfg.fluid.h0_m;
+  const double lattice_h = latticeH(cfg.fluid);
   for (std::size_t i = 0; i < cfg.refinement.size(); ++i) {
-    const double levels = std::log2(lattice_h / cfg.refinement[i].h_m);
-    if (levels > -1e-9 && std::abs(levels - std::round(levels)) <= 1e-6) continue;
+    if (isPowerOfTwo(lattice_h / cfg.refinement[i].h_m)) continue;
     std::snprintf(line, sizeof line,
                   "warning: refinement[%zu]: h_m = %g m is not the lattice's h (%g m) over a power "
                   "of two: its particles will have h between h_m and 1.5·h_m\n",

@@ -136,7 +136,7 @@ fluid::ParticleSet initialParticles(const CaseConfig& cfg) {
   lp.gravity = cfg.physics.gravity ? cfg.physics.gravity_ms2 : 0.0;
   switch (cfg.fluid.layout) {
     case LayoutKind::Blocks:
-      if (cfg.fluid.lattice_h_m > 0.0) lp.h = cfg.fluid.lattice_h_m;
+      lp.h = latticeH(cfg.fluid);
       for (const FluidBlockConfig& b : cfg.fluid.blocks) {
         lp.surface_y = b.y_max_m;
         fluid::fillRectangle(ps, eos, lp, b.x_min_m, b.x_max_m, b.y_min_m, b.y_max_m);
@@ -159,7 +159,7 @@ fluid::ParticleSet initialParticles(const CaseConfig& cfg) {
       break;
     case LayoutKind::HalfDiscLattice:
       lp.surface_y = 0.0;
-      if (cfg.fluid.lattice_h_m > 0.0) lp.h = cfg.fluid.lattice_h_m;
+      lp.h = latticeH(cfg.fluid);
       fluid::fillHalfDiscLattice(ps, eos, lp, cfg.tank.radius_m);
       break;
   }
