@@ -20,7 +20,6 @@
 #include "apps/run/ResolutionAdvisor.hpp"
 #include "apps/run/RunFolder.hpp"
 #include "apps/run/Simulation.hpp"
-#include "apps/run/ThreadWaitPolicy.hpp"
 #include "apps/study/Study.hpp"
 
 namespace {
@@ -48,7 +47,8 @@ constexpr const char* kRunHelp =
     "                       run's results is refused unless --overwrite is given\n"
     "  --overwrite          replace the results of an earlier run in the output folder\n"
     "  --set key.path=VAL   override any case key, e.g. --set fluid.h0_m=0.0024\n"
-    "  --threads N          OpenMP threads (default: the case's run.threads, else all cores)\n"
+    "  --threads N          OpenMP threads (default: the case's run.threads, else all cores,\n"
+    "                       fewer while other processes keep some of them busy)\n"
     "  --quiet              no progress output\n"
     "  --resume DIR         continue the run in DIR from its checkpoint.h5 (no CASE.toml: the\n"
     "                       case is DIR/case.toml); the results equal an uninterrupted run's\n"
@@ -303,7 +303,6 @@ int study(const CommandLine& cl) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  slamsph::app::applyThreadWaitPolicy(argv);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kHelp, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

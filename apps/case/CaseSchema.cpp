@@ -312,7 +312,8 @@ const std::vector<Key<OutputConfig>>& outputKeys() {
 const std::vector<Key<RunConfig>>& runKeys() {
   using S = RunConfig;
   static const std::vector<Key<S>> keys{
-      integer("threads", &S::threads, "–", nonNegative(), "OpenMP threads (0: all cores)"),
+      integer("threads", &S::threads, "–", nonNegative(),
+              "OpenMP threads (0: all cores, fewer while other processes keep some busy)"),
       number("density_min_ratio", &S::density_min_ratio, "–", open(0.0, 1.0),
              "the run fails (last good state kept, exit 3) when some ρ/ρ0 falls below this: a "
              "blow-up guard, not an accuracy check"),

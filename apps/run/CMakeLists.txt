@@ -5,5 +5,5 @@ add_library(slamsph_run STATIC
             EntryKinematics.cpp FieldsOutput.cpp HullOutput.cpp ProfilesOutput.cpp
             ProgressOutput.cpp RefinementAdvice.cpp ReportOutput.cpp ResolutionAdvisor.cpp RunFolder.cpp
             SensorsOutput.cpp SignalGuard.cpp Simulation.cpp TerminalProgress.cpp
-            ThreadWaitPolicy.cpp)
+            ThreadShare.cpp)
 target_link_libraries(slamsph_run PUBLIC slamsph_scene slamsph_io slamsph_case slamsph_coupling)

@@ -7,9 +7,11 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "apps/case/CaseLoader.hpp"
@@ -25,6 +27,7 @@
 #include "apps/run/ReportOutput.hpp"
 #include "apps/run/SensorsOutput.hpp"
 #include "apps/run/SignalGuard.hpp"
+#include "apps/run/ThreadShare.hpp"
 #include "apps/scene/BodyBuilder.hpp"
 #include "apps/scene/SceneBuilder.hpp"
 #include "fluid/HealthCheck.hpp"
@@ -115,7 +118,8 @@ struct Simulation::Session {
   std::filesystem::path out;
   std::string case_toml;
   std::chrono::steady_clock::time_point t_start = std::chrono::steady_clock::now();
-  double wall_before = 0.0;  // wall time of the earlier parts of a resumed run [s]
+  double wall_before = 0.0;          // wall time of the earlier parts of a resumed run [s]
+  std::optional<ThreadShare> share;  // set when the user chose no thread count
 
   /// Wall time of the run so far [s].
   double wallNow() const {
@@ -175,6 +179,11 @@ RunOutcome Simulation::runLoop(const RunOptions& opt) {
   session_ = std::make_unique<Session>();
   Session& s = *session_;
   openRun(opt, s);
+  // The thread count the run began with, back once it ends (shareCores may lower it).
+  struct KeepThreads {
+    int n = omp_get_max_threads();
+    ~KeepThreads() { omp_set_num_threads(n); }
+  } keep;
   const fluid::HealthLimits limits{cfg_.run.density_min_ratio * cfg_.fluid.rho0_kgm3,
                                    cfg_.run.density_max_ratio * cfg_.fluid.rho0_kgm3,
                                    cfg_.run.hull_penetration_limit_over_h};
@@ -198,6 +207,7 @@ RunOutcome Simulation::runLoop(const RunOptions& opt) {
     for (const auto& o : s.outputs)
       o->afterStep(c);
     if (signals.pending() != 0) return stopInterrupted(s, signals.pending(), opt.out_dir);
+    if (s.share) shareCores(s);
   }
   RunContext c = s.context(*system_);
   for (const auto& o : s.outputs)
@@ -205,10 +215,24 @@ RunOutcome Simulation::runLoop(const RunOptions& opt) {
   return RunOutcome::Completed;
 }
 
+void Simulation::shareCores(Session& s) {
+  const int before = s.share->threads();
+  const int now = s.share->poll(s.wallNow(), readRunnable);
+  if (now == before) return;
+  omp_set_num_threads(now);
+  RunFigures& fig = report_->figures();
+  fig.extra_numbers["threads_fewest"] = s.share->fewest();
+  fig.extra_numbers["thread_changes"] = s.share->changes();
+}
+
 void Simulation::openRun(const RunOptions& opt, Session& s) {
   namespace fs = std::filesystem;
   const int threads = opt.threads > 0 ? opt.threads : cfg_.run.threads;
   if (threads > 0) omp_set_num_threads(threads);
+  // A thread count nobody chose (no --threads, no run.threads, no OMP_NUM_THREADS) follows
+  // the cores that other processes leave free (ThreadShare.hpp).
+  if (threads <= 0 && std::getenv("OMP_NUM_THREADS") == nullptr && omp_get_max_threads() > 1)
+    s.share.emplace(ThreadShareParams{omp_get_max_threads(), omp_get_num_procs()});
   s.out = opt.out_dir;
   s.case_toml = resolvedCaseToml(cfg_);
   interrupt_signal_ = 0;
@@ -236,6 +260,7 @@ void Simulation::openRun(const RunOptions& opt, Session& s) {
   fig.particles = static_cast<std::int64_t>(fluid_.particles().fluidCount());
   fig.end_time_s = cfg_.time.end_s;
   fig.threads = omp_get_max_threads();
+  fig.extra_strings["threads_policy"] = s.share ? "shared" : "fixed";
   report_->write();
   if (!opt.resume) std::ofstream(s.out / "case.toml") << s.case_toml;
   makeOutputs(opt, s);

@@ -77,6 +77,8 @@ class Simulation {
   void openRun(const RunOptions& opt, Session& s);
   /// The outputs of the case, in the order they run after each step.
   void makeOutputs(const RunOptions& opt, Session& s);
+  /// Between steps: the thread count that the cores other processes leave free allow.
+  void shareCores(Session& s);
   /// Ends a run whose state failed a check: keeps the last good state, says where.
   RunOutcome stopFailed(Session& s, const std::string& defect, double t_before);
   /// Ends a run stopped by SIGINT or SIGTERM, after a checkpoint.
