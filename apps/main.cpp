@@ -16,6 +16,7 @@
 #include "apps/case/CaseLoader.hpp"
 #include "apps/io/Version.hpp"
 #include "apps/run/CostEstimate.hpp"
+#include "apps/run/EchoAdvice.hpp"
 #include "apps/run/RefinementAdvice.hpp"
 #include "apps/run/ResolutionAdvisor.hpp"
 #include "apps/run/RunFolder.hpp"
@@ -210,6 +211,7 @@ void printAdvice(const slamsph::app::CaseConfig& cfg, const slamsph::app::CostEs
   std::fflush(stdout);
   std::fputs(text.warnings.c_str(), stderr);
   std::fputs(app::refinementWarnings(cfg).c_str(), stderr);
+  std::fputs(app::echoWarnings(cfg).c_str(), stderr);
 }
 
 int check(const CommandLine& cl) {
@@ -264,6 +266,7 @@ int run(const CommandLine& cl) {
   // Held until the run ends: no second process writes into the folder meanwhile.
   const slamsph::app::FolderLock lock =
       slamsph::app::prepareRunFolder({opt.out_dir, resume, cl.overwrite});
+  if (!cl.quiet) std::fputs(slamsph::app::echoWarnings(cfg).c_str(), stderr);
   slamsph::app::Simulation sim(std::move(cfg));
   const auto outcome = sim.run(opt);
   if (outcome == slamsph::app::RunOutcome::Failed) {

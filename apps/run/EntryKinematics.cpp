@@ -105,6 +105,7 @@ KeelGeometry keelGeometry(const BodyConfig& body) {
   KeelGeometry keel;
   keel.deadrise_rad = std::min(rise(v[(k + 1) % n]), rise(v[(k + n - 1) % n]));
   keel.half_breadth_m = std::min(x_max - v[k].x, v[k].x - x_min);
+  keel.keel_x_m = v[k].x;
   return keel;
 }
 

@@ -37,6 +37,7 @@ struct KeelGeometry {
                                 ///< lowest vertex, heel included [rad]
   double half_breadth_m = 0.0;  ///< horizontal distance from the lowest vertex to the nearer side
                                 ///< of the hull's extent (a wedge's knuckle) [m]
+  double keel_x_m = 0.0;        ///< x of the lowest vertex [m]
 };
 
 /// The keel of a body at t = 0 (hull at its initial heel): the deadrise of the faces that meet

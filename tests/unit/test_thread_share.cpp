@@ -16,7 +16,9 @@ using slamsph::app::ThreadShare;
 using slamsph::app::ThreadShareParams;
 
 /// A reading: `others` runnable tasks besides this process's `own`.
-RunnableCount reading(int others, int own) { return {others + own, own, true}; }
+RunnableCount reading(int others, int own) {
+  return {others + own, own, true};
+}
 
 TEST(ThreadShare, TakesTheCoresOthersLeaveFree) {
   const ThreadShare share(ThreadShareParams{4, 4});
