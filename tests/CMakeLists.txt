@@ -114,6 +114,10 @@ set_tests_properties(wall_transmission_tool PROPERTIES LABELS unit TIMEOUT 120)
 # (tools/test_peak_series.py).
 add_test(NAME peak_series_tool COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/test_peak_series.py)
 set_tests_properties(peak_series_tool PROPERTIES LABELS unit TIMEOUT 120)
+# The window statistics of tools/plot_bodies.py on a constructed force history with one
+# transient sample (tools/test_plot_bodies.py).
+add_test(NAME plot_bodies_tool COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/test_plot_bodies.py)
+set_tests_properties(plot_bodies_tool PROPERTIES LABELS unit TIMEOUT 120)
 
 # The sources are clang-formatted, and clang-tidy finds nothing in the library sources
 # (.clang-tidy); both need the packaged clang tools (scripts/install-deps).

@@ -62,9 +62,13 @@ def error_stats(t, f, t_ref, f_ref, window):
     if not np.any(m):
         return None
     rel = (f[m] - ref[m]) / ref[m]
+    median = float(np.median(rel))
+    k = int(np.argmax(np.abs(rel - median)))
     return {"n_samples": int(m.sum()), "mean_rel_error": float(rel.mean()),
             "mean_abs_rel_error": float(np.abs(rel).mean()),
-            "rel_error_of_mean": float(f[m].mean() / ref[m].mean() - 1.0)}
+            "rel_error_of_mean": float(f[m].mean() / ref[m].mean() - 1.0),
+            "median_rel_error": median, "largest_excursion": float(rel[k] - median),
+            "largest_excursion_t_s": float(t[m][k])}
 
 
 def similarity_cv(deadrise_deg):
@@ -463,6 +467,14 @@ def print_report(ctx, metrics, in_window):
         print(f"{r['quantity']:9s} {r['reference']:28s} {r['n_samples']:5d} "
               f"{r['mean_rel_error']:+9.3f} {r['mean_abs_rel_error']:10.3f} "
               f"{r['rel_error_of_mean']:+11.3f}")
+    for r in metrics["errors"]:
+        # One sample far from the rest (a jet breaking up, the tank's echo) moves a short
+        # window's mean by points: said, so that a mean is not read as the flow's.
+        if abs(r.get("largest_excursion", 0.0)) > 0.25:
+            print(f"note: {r['quantity']} vs {r['reference']}: one sample lies "
+                  f"{100 * r['largest_excursion']:+.0f} % from the window's median "
+                  f"({100 * r['median_rel_error']:+.1f} %) at t = "
+                  f"{1e3 * r['largest_excursion_t_s']:.3g} ms")
     for key in ("mean_Cv_Fy", "mean_Cv_Fy_ghost"):
         if key in metrics:
             print(f"{key} = {metrics[key]:.3f}")
