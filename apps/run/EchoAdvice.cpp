@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "apps/run/EntryKinematics.hpp"
+#include "apps/run/ResolutionAdvisor.hpp"
 #include "apps/scene/SceneBuilder.hpp"
 
 namespace slamsph::app {
@@ -27,18 +28,23 @@ std::string echoWarnings(const CaseConfig& cfg) {
   std::string out;
   char line[768];
   for (const BodyConfig& body : cfg.bodies) {
+    // Only the slamming phase, up to the end time or knuckle wetting (Wagner's scales): a long
+    // run past it (a body sinking for a second) holds many echoes, and the impact is over.
+    const std::optional<EntryScales> entry = entryScales(cfg, body);
     const std::optional<Echo> echo = firstEcho(body, cfg);
-    if (!echo || echo->return_s >= cfg.time.end_s) continue;
-    // The distance that brings the echo back 10 % after the end time.
-    const double needed = 1.1 * 0.5 * cfg.fluid.c0_ms * (cfg.time.end_s - echo->contact_s);
+    if (!entry || !echo) continue;
+    const double slam_end = entry->contact_s + entry->duration_s;
+    if (echo->return_s >= slam_end) continue;
+    // The distance that brings the echo back 10 % after the slamming phase.
+    const double needed = 1.1 * 0.5 * cfg.fluid.c0_ms * entry->duration_s;
     std::snprintf(line, sizeof line,
                   "warning: body \"%s\": the impact's pressure wave, reflected by the tank wall "
                   "%.3g m away, is back at the body at t = %.4g s (2·d/c0 after contact, c0 = %g "
-                  "m/s), before the end time %.4g s: the loads after it include the tank's echo. "
-                  "Put the walls at least %.3g m from the contact point (tank.radius_m, or the "
-                  "tank's width and depth), or end the run before it\n",
-                  body.name.c_str(), echo->distance_m, echo->return_s, cfg.fluid.c0_ms,
-                  cfg.time.end_s, needed);
+                  "m/s), before the impact ends at %.4g s (%s): the loads after it include the "
+                  "tank's echo. Put the walls at least %.3g m from the contact point "
+                  "(tank.radius_m, or the tank's width and depth), or end the run before it\n",
+                  body.name.c_str(), echo->distance_m, echo->return_s, cfg.fluid.c0_ms, slam_end,
+                  entry->knuckles_first ? "knuckle wetting" : "the end time", needed);
     out += line;
   }
   return out;

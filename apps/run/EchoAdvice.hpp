@@ -27,8 +27,10 @@ struct Echo {
 /// never touches the water.
 std::optional<Echo> firstEcho(const BodyConfig& body, const CaseConfig& cfg);
 
-/// Warnings (one line each, for standard error) on the bodies whose echo returns before the
-/// end time, with the wall distance that keeps it out of the run; empty when none does.
+/// Warnings (one line each, for standard error) on the bodies whose echo returns before their
+/// impact ends (the end time or knuckle wetting, whichever is first: the advisor's
+/// entryScales), with the wall distance that keeps it out; empty when none does. A body with
+/// no wedge-like entry (entryScales gives none) is not warned of.
 std::string echoWarnings(const CaseConfig& cfg);
 
 }  // namespace slamsph::app
