@@ -31,7 +31,9 @@ TEST(EchoAdvice, HalfDiscReturnsAfterTwoRadiiOverC0) {
   EXPECT_NE(warned.find("at least 4.22 m"), std::string::npos) << warned;
   // At the case's own c0 (160 m/s) the echo returns after 45 ms, long after its 12 ms.
   EXPECT_TRUE(slamsph::app::echoWarnings(wedgeCase({})).empty());
-  EXPECT_TRUE(slamsph::app::echoWarnings(wedgeCase({"fluid.c0_ms=1280", "time.end_s=0.006", "tank.radius_m=5"})).empty());
+  EXPECT_TRUE(slamsph::app::echoWarnings(
+                  wedgeCase({"fluid.c0_ms=1280", "time.end_s=0.006", "tank.radius_m=5"}))
+                  .empty());
 }
 
 TEST(EchoAdvice, RectangleReturnsFromTheNearerOfBottomAndSide) {
