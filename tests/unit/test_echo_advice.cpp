@@ -36,6 +36,18 @@ TEST(EchoAdvice, HalfDiscReturnsAfterTwoRadiiOverC0) {
                   .empty());
 }
 
+TEST(EchoAdvice, OnlyWithinTheImpact) {
+  // At 10° the knuckles of the case's 0.25 m half-breadth wet at 4.6 ms (Wagner), before the echo
+  // of 5.6 ms: the impact is over, no warning; with a 0.5 m half-breadth they wet at 9.1 ms.
+  const std::vector<std::string> sets{"fluid.c0_ms=1280", "time.end_s=0.006",
+                                      "body.wedge.hull.deadrise_deg=10"};
+  EXPECT_TRUE(slamsph::app::echoWarnings(wedgeCase(sets)).empty());
+  std::vector<std::string> wide = sets;
+  wide.push_back("body.wedge.hull.half_breadth_m=0.5");
+  EXPECT_NE(slamsph::app::echoWarnings(wedgeCase(wide)).find("before the impact ends at 0.006 s"),
+            std::string::npos);
+}
+
 TEST(EchoAdvice, RectangleReturnsFromTheNearerOfBottomAndSide) {
   // A rectangle 1 m wide, water 0.6 m deep, the keel 0.2 m from the left wall: the side is nearer.
   // (The test places the keel in x only; firstEcho takes it at the still-water level.)
