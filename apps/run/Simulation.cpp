@@ -176,6 +176,10 @@ std::string Simulation::message() const {
 }
 
 RunOutcome Simulation::runLoop(const RunOptions& opt) {
+  // Installed before the outputs are opened: a SIGINT while they are (an HDF5 file written, on
+  // a loaded machine, for longer than a user waits to press Ctrl-C) stops the run after its
+  // first step with a checkpoint, instead of killing it with its folder half made.
+  SignalGuard signals;
   session_ = std::make_unique<Session>();
   Session& s = *session_;
   openRun(opt, s);
@@ -187,7 +191,6 @@ RunOutcome Simulation::runLoop(const RunOptions& opt) {
   const fluid::HealthLimits limits{cfg_.run.density_min_ratio * cfg_.fluid.rho0_kgm3,
                                    cfg_.run.density_max_ratio * cfg_.fluid.rho0_kgm3,
                                    cfg_.run.hull_penetration_limit_over_h};
-  SignalGuard signals;
   while (s.clk.t < cfg_.time.end_s &&
          (cfg_.time.max_steps <= 0 || s.clk.step < cfg_.time.max_steps)) {
     system_->beginStep(s.clk.t, s.clk.step);
