@@ -491,7 +491,6 @@ void FluidSolver::restore(const FluidRestart& r) {
     ps.addFluid(r.x[i], r.y[i], r.vx[i], r.vy[i], r.rho[i], r.h[i], r.m[i], r.id[i]);
   }
   ps_ = std::move(ps);
-  counters_ = r.counters;
   updatePressure();
   const bool exact = r.x_built.size() == n && r.hull_pose_built.size() == walls_.hullCount();
   if (exact) {
@@ -508,7 +507,6 @@ void FluidSolver::restore(const FluidRestart& r) {
     std::copy(r.y_built.begin(), r.y_built.end(), ps_.y.begin());
     restart_skins_ = r.s_built;  // the skins of that build, not those of the current speeds
     rebuild(false);
-    --counters_.list_builds;  // the build of the checkpoint, made again: already counted
     restart_skins_.clear();
     std::copy(r.x.begin(), r.x.end(), ps_.x.begin());
     std::copy(r.y.begin(), r.y.end(), ps_.y.begin());
@@ -518,6 +516,8 @@ void FluidSolver::restore(const FluidRestart& r) {
   } else {
     force_rebuild_ = true;
   }
+  // Last: the build above remakes the checkpoint's own, which the counts already hold.
+  counters_ = r.counters;
   last_sort_build_ = nl_.builds() - r.builds_since_sort;
 }
 
