@@ -195,6 +195,8 @@ struct OutputConfig {
   double bodies_every_s = 0.0;  ///< interval of bodies.csv and sensors.csv rows [s] (0: every step)
   std::vector<double> profile_times_s;     ///< instants of the hull pressure profiles [s]
   int profile_points = 200;                ///< sensor positions per profile along the hull [-]
+  double profile_sampling_k = 5.0;         ///< depth of each profile sensor, d = k·h0 [-]
+  double profile_width_m = 0.004;          ///< width S_sensor of each profile sensor [m]
   double checkpoint_every_s = 0.0;         ///< simulated time between checkpoints [s] (0: none)
   double checkpoint_every_wall_s = 600.0;  ///< wall time between checkpoints [s] (0: none)
 };

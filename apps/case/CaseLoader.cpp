@@ -349,7 +349,8 @@ CaseConfig readCase(const toml::table& table, const CaseSources& sources) {
   config.time = readSection(root.table("time"), timeKeys());
   config.neighbours = readSection(root.table("neighbours"), neighbourKeys());
   config.loads = readSection(root.table("loads"), loadsKeys());
-  config.output = readSection(root.table("output"), outputKeys());
+  const TableReader output = root.table("output");
+  config.output = readSection(output, outputKeys());
   config.run = readSection(root.table("run"), runKeys());
   std::vector<TableReader> bodies = root.tableArray("body");
   for (std::size_t i = 0; i < bodies.size(); ++i)
@@ -366,7 +367,7 @@ CaseConfig readCase(const toml::table& table, const CaseSources& sources) {
   checkUniqueNames(config.sensors, sensors, "sensor");
   resolveSensorBodies(config.sensors, config.bodies, sensors);
   resolveZoneBodies(config.refinement, config.bodies, zones);
-  validateCaseGeometry(config, bodies, sensors);
+  validateCaseGeometry(config, bodies, sensors, output);
   return config;
 }
 

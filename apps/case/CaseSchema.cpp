@@ -299,6 +299,14 @@ const std::vector<Key<OutputConfig>>& outputKeys() {
       profileTimes(),
       integer("profile_points", &S::profile_points, "–", atLeast(2.0),
               "sensor positions per profile, evenly spaced along the hull"),
+      number("profile_sampling_k", &S::profile_sampling_k, "–", openClosed(0.0, 50.0),
+             "depth of each profile sensor, d = k·h₀ (particle sampling, §3): the particles "
+             "within d of the hull are averaged. The paper's 5 suits the deep flow; where the "
+             "flow at the wall is thinner than d (the jet root of a low-deadrise entry) the "
+             "average takes in the pressure's fall away from the wall, so a smaller k reads a "
+             "higher peak (docs/validation/deadrise.md)"),
+      number("profile_width_m", &S::profile_width_m, "m", positive(),
+             "width S_sensor of each profile sensor along the hull"),
       number("checkpoint_every_s", &S::checkpoint_every_s, "s", nonNegative(),
              "simulated time between checkpoints (`checkpoint.h5`, for `slamsph run --resume`; "
              "0: none by simulated time)"),

@@ -290,7 +290,8 @@ void checkSensor(const SensorConfig& sensor, const bodies::HullPolygon& hull,
 }  // namespace
 
 void validateCaseGeometry(const CaseConfig& config, std::vector<TableReader>& body_readers,
-                          const std::vector<TableReader>& sensor_readers) {
+                          const std::vector<TableReader>& sensor_readers,
+                          const TableReader& output_reader) {
   std::vector<bodies::HullPolygon> hulls;
   hulls.reserve(config.bodies.size());
   for (std::size_t i = 0; i < config.bodies.size(); ++i) {
@@ -298,6 +299,13 @@ void validateCaseGeometry(const CaseConfig& config, std::vector<TableReader>& bo
     hulls.push_back(buildHull(body, body_readers[i]));
     checkVelocityCsv(body, body_readers[i]);
     checkInTank(body, hulls.back(), body_readers[i], config.tank);
+    if (!config.output.profile_times_s.empty()) {
+      const double half = 0.5 * hulls.back().perimeter();
+      output_reader.expect(config.output.profile_width_m < half, "profile_width_m",
+                           "a number < " + shortNumber(half) +
+                               " (half the perimeter of the hull of body " + tomlQuoted(body.name) +
+                               ")");
+    }
   }
   checkBodiesApart(config, hulls, body_readers);
   for (std::size_t i = 0; i < config.sensors.size(); ++i) {

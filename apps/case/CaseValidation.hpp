@@ -17,8 +17,11 @@ namespace slamsph::app {
 /// the tank walls, on the fluid side. `body_readers[i]` and `sensor_readers[i]` read
 /// `config.bodies[i]` and `config.sensors[i]` (sensor bodies already resolved). Throws
 /// CaseError at `hull.polygon.polygon_csv`, `velocity_csv`, `z_m`, `s_m`, `width_m`, `x_m` or
-/// `y_m`; for a CSV content error the message starts with the CSV's own `PATH:LINE:`.
+/// `y_m`, or at `output.profile_width_m` (each profile sensor must be narrower than half of
+/// every hull's perimeter, read from `output_reader`); for a CSV content error the message
+/// starts with the CSV's own `PATH:LINE:`.
 void validateCaseGeometry(const CaseConfig& config, std::vector<TableReader>& body_readers,
-                          const std::vector<TableReader>& sensor_readers);
+                          const std::vector<TableReader>& sensor_readers,
+                          const TableReader& output_reader);
 
 }  // namespace slamsph::app

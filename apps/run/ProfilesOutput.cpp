@@ -16,6 +16,8 @@ ProfilesOutput::ProfilesOutput(const CaseConfig& cfg, const std::string& out_dir
     : out_dir_(out_dir),
       times_(cfg.output.profile_times_s),
       points_(cfg.output.profile_points),
+      sampling_k_(cfg.output.profile_sampling_k),
+      width_m_(cfg.output.profile_width_m),
       h0_(cfg.fluid.h0_m),
       gravity_(cfg.physics.gravity ? cfg.physics.gravity_ms2 : 0.0) {}
 
@@ -50,6 +52,8 @@ void ProfilesOutput::write(double t, coupling::CoupledSystem& system) const {
     const coupling::CoupledBody& b = system.bodies()[k];
     fluid::SensorParams prm;
     prm.h_m = h0_;
+    prm.k = sampling_k_;
+    prm.width_m = width_m_;
     prm.gravity_mps2 = gravity_;
     std::vector<double> s(static_cast<std::size_t>(points_));
     const double per = b.hull.perimeter();

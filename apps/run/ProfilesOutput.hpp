@@ -11,7 +11,8 @@
 namespace slamsph::app {
 
 /// The hull pressure profile (fluid::pressureProfile, output.profile_points points evenly
-/// along the perimeter, sampled as the sensors are) of every body at each listed time, which the
+/// along the perimeter, each a particle-sampling sensor of output.profile_width_m and depth
+/// output.profile_sampling_k·h0) of every body at each listed time, which the
 /// steps land on; schedule entry `next_profile` (the index of the next time).
 class ProfilesOutput : public RunOutput {
  public:
@@ -26,6 +27,7 @@ class ProfilesOutput : public RunOutput {
   std::string out_dir_;
   std::vector<double> times_;
   int points_;
+  double sampling_k_, width_m_;
   double h0_, gravity_;
 };
 

@@ -104,6 +104,8 @@ inline void expectSameCase(const CaseConfig& a, const CaseConfig& b) {
   EXPECT_EQ(a.output.bodies_every_s, b.output.bodies_every_s);
   EXPECT_EQ(a.output.profile_times_s, b.output.profile_times_s);
   EXPECT_EQ(a.output.profile_points, b.output.profile_points);
+  EXPECT_EQ(a.output.profile_sampling_k, b.output.profile_sampling_k);
+  EXPECT_EQ(a.output.profile_width_m, b.output.profile_width_m);
   EXPECT_EQ(a.run.threads, b.run.threads);
   ASSERT_EQ(a.bodies.size(), b.bodies.size());
   for (std::size_t i = 0; i < a.bodies.size(); ++i) {

@@ -228,6 +228,19 @@ TEST(CaseBodies, SensorsMustFitTheirHull) {
   EXPECT_EQ(sensorKey("s_m = 0.1\nwidth_m = 0.7\n"), "sensor[0].width_m");
 }
 
+TEST(CaseBodies, ProfileSensorsMustFitEveryHull) {
+  // The default wedge's perimeter is 1.377 m: a profile sensor must be narrower than 0.688 m.
+  const auto profileKey = [](const std::string& output) {
+    return errorKey(std::string(kMinimalCase) + "[output]\n" + output +
+                    "[[body]]\nx_m = 0.5\ny_m = 0.6\n");
+  };
+  EXPECT_EQ(profileKey("profile_times_s = [0.001]\nprofile_width_m = 0.68\n"), "");
+  EXPECT_EQ(profileKey("profile_times_s = [0.001]\nprofile_width_m = 0.69\n"),
+            "output.profile_width_m");
+  EXPECT_EQ(profileKey("profile_width_m = 0.69\n"), "");  // no profile is written
+  EXPECT_EQ(profileKey("profile_sampling_k = 0\n"), "output.profile_sampling_k");
+}
+
 TEST(CaseBodies, ResolvedTomlOfABodyWithoutCogReadsBack) {
   CaseConfig config;
   config.fluid.blocks.push_back({0.0, 1.0, 0.0, 0.5});

@@ -268,6 +268,8 @@ TEST(CaseLoader, ResolvedTomlWritesEveryKey) {
                                       "output.bodies_every_s",
                                       "output.profile_times_s",
                                       "output.profile_points",
+                                      "output.profile_sampling_k",
+                                      "output.profile_width_m",
                                       "run.threads"};
   for (const auto& key : keys)
     EXPECT_TRUE(resolved.at_path(key)) << key;

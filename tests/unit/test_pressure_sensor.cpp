@@ -324,3 +324,47 @@ TEST(HullPressureForce, HydrostaticsGiveTheBuoyancy) {
     EXPECT_NEAR(load.mz, mz_exact, 0.01 * buoyancy * norm(hull.boxMax() - hull.boxMin()));
   }
 }
+
+TEST(PressureSensor, DepthMeanReadsTheFieldAtTheMeanSampledDepth) {
+  // A pressure that falls linearly away from a flat wall, p = p_w − G·n (n: distance from the
+  // bottom of a box): the particle-sampling sensor averages the particles within d = k·h, so it
+  // must read p_w − G·n̄, n̄ the mean depth of the lattice rows within d (every column holds the
+  // same rows), whatever the columns in its window. This is the bias that a shallower sensor
+  // (output.profile_sampling_k) trades against noise where the pressure falls off the wall.
+  const HullPolygon b = box(-0.2, -0.15, 0.2, 0.15);
+  const Pose2 pose;
+  const Lattice lat{2e-3, 0.03, {0.5, 0.5}};
+  const double p_w = 5e4, grad = 2e6;  // [Pa], [Pa/m]: 60 kPa over the 30 mm band
+  const auto depth = [](double y) { return -0.15 - y; };
+  const ParticleSet ps = fill(
+      b, pose, lat, [&](double, double y) { return p_w - grad * depth(y); },
+      [&](double, double y) { return y < -0.15; });
+  std::size_t mid = 0;  // a column under the bottom's middle, where the sensor reads
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (std::abs(ps.x[i]) < std::abs(ps.x[mid])) mid = i;
+  }
+  std::vector<double> rows;  // the rows' depths below the bottom, from that column
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.x[i] == ps.x[mid]) rows.push_back(depth(ps.y[i]));
+  }
+  double bias_k1 = 0.0;
+  for (const double k : {1.0, 2.0, 5.0}) {
+    SensorParams sp = sensorParams(ps.h[0], SensorMethod::ParticleSampling, 0.0);
+    sp.k = k;
+    double sum = 0.0;
+    int count = 0;
+    for (const double n : rows) {
+      if (n > 0.0 && n <= k * sp.h_m) {
+        sum += n;
+        ++count;
+      }
+    }
+    ASSERT_GT(count, 0) << "k = " << k;
+    const SensorReading r = PressureSensor(b, 0.2, sp).read(ps, pose);      // the bottom's middle
+    EXPECT_NEAR(r.p, p_w - grad * sum / count, 1e-9 * p_w) << "k = " << k;  // round-off only
+    if (k == 1.0) bias_k1 = p_w - r.p;
+    if (k == 5.0) {
+      EXPECT_GT(p_w - r.p, 3.0 * bias_k1);  // n̄ grows about as d/2
+    }
+  }
+}
