@@ -29,8 +29,44 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import accuracy_map  # noqa: E402
 import run_outputs  # noqa: E402
+import wagner  # noqa: E402
 
 GRID = 0.01  # z/(V t) spacing of the mean profile: 0.4 mm at 6 ms and 6.15 m/s, below every h0
+
+
+def generalised_wagner_cp(beta_deg):
+    """Cp_max of the generalised Wagner pressure (tools/wagner.py) on a wedge of deadrise beta at
+    constant speed: the peak just below the contact line, the same at every instant."""
+    beta, v, t = math.radians(beta_deg), 1.0, 1.0
+    c = wagner.wetted_half_width(v * t, beta)
+    x = np.linspace(0.0, c * (1.0 - 1e-7), 400001)
+    p = wagner.generalised_pressure(x, v, 0.0, c, wagner.wetted_half_width_rate(v, beta), 1.0)
+    return float(p.max() / 0.5)
+
+
+def derived_peak(beta_deg, table):
+    """(Cp_max, eta_max) of the similarity solution at an angle the table lacks, or None: the
+    ratio of the tabulated Cp_max to the generalised Wagner peak, and eta_max, each interpolated
+    by a parabola through the three tabulated angles nearest beta. Both vary slowly with beta
+    (the ratio 0.97 at 10° to 0.73 at 40°); left out in turn, 20° and 30° are recovered from
+    the others to 0.2 % in Cp_max and 0.005 in eta_max (tools/test_peak_series.py)."""
+    known = sorted(b for b, (cp, eta, _) in table.items() if cp is not None and eta is not None)
+    if len(known) < 3 or not known[0] <= beta_deg <= known[-1]:
+        return None
+    nodes = sorted(sorted(known, key=lambda b: (abs(b - beta_deg), b))[:3])
+
+    def parabola(values):
+        out = 0.0
+        for i, bi in enumerate(nodes):
+            w = 1.0
+            for j, bj in enumerate(nodes):
+                if j != i:
+                    w *= (beta_deg - bj) / (bi - bj)
+            out += w * values[i]
+        return out
+
+    ratio = parabola([table[b][0] / generalised_wagner_cp(b) for b in nodes])
+    return ratio * generalised_wagner_cp(beta_deg), parabola([table[b][1] for b in nodes])
 
 
 def face_profiles(csv_path, beta, v, t, h0, half_breadth):
@@ -93,11 +129,18 @@ def main():
         print(f"peak_series: {run}/case.toml is not a wedge at constant velocity: {err}",
               file=sys.stderr)
         return 2
-    cp_ref, eta_ref, _ = accuracy_map.similarity_table().get(beta_deg, (None, None, None))
+    table = accuracy_map.similarity_table()
+    cp_ref, eta_ref, _ = table.get(beta_deg, (None, None, None))
+    source = "similarity"
+    if cp_ref is None or eta_ref is None:
+        derived = derived_peak(beta_deg, table)
+        if derived is not None:
+            cp_ref, eta_ref = (round(x, 4) for x in derived)
+            source = "similarity, interpolated between the table's angles (derived_peak)"
     files = sorted((run / "profiles").glob("*.csv"))
     profiles, peaks = [], []
     print(f"{run}: deadrise {beta_deg:g}°, h0 = {h0 * 1e3:g} mm, V = {v:g} m/s; "
-          f"similarity Cp_max = {cp_ref}, eta_max = {eta_ref}")
+          f"{source} Cp_max = {cp_ref}, eta_max = {eta_ref}")
     for path in files:
         t = float(path.stem)
         if t < args.window[0] - 1e-9 or t > args.window[1] + 1e-9:

@@ -5,7 +5,8 @@
 
 Profiles of a self-similar pressure (the same Cp against z/(V t) at every instant, a smooth peak
 of known height and place) give that peak by both averages; a peak that jumps about from one
-instant to the next lowers the peak of the mean profile and not the mean of the peaks.
+instant to the next lowers the peak of the mean profile and not the mean of the peaks. The
+reference interpolated for an angle the table lacks recovers a tabulated angle left out.
 """
 
 import io
@@ -87,6 +88,19 @@ class PeakSeries(unittest.TestCase):
         self.assertAlmostEqual(eta_a, 0.4, delta=0.01)  # the mean of the three places
         # three peaks 0.35 apart, each 0.5 wide: their mean peaks at (1 + 2·e^−0.49)/3 = 0.74
         self.assertLess(cp_b, 0.8 * 7.0)
+
+    def test_the_interpolated_reference_recovers_a_tabulated_angle_left_out(self):
+        import accuracy_map  # noqa: E402
+        table = accuracy_map.similarity_table()
+        for beta in (20.0, 30.0):
+            cp, eta, _ = table[beta]
+            derived = peak_series.derived_peak(beta, {b: r for b, r in table.items() if b != beta})
+            # 1 % and 0.01: ten times under the 10 % / 0.05 the peak is judged by
+            self.assertAlmostEqual(derived[0] / cp, 1.0, delta=0.01)
+            self.assertAlmostEqual(derived[1], eta, delta=0.01)
+        self.assertIsNone(peak_series.derived_peak(45.0, table))  # beyond the table: no reference
+        # at a tabulated angle the parabola passes through the table's own value
+        self.assertAlmostEqual(peak_series.derived_peak(10.0, table)[0], table[10.0][0], places=9)
 
 
 if __name__ == "__main__":
