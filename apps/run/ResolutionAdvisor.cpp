@@ -24,11 +24,13 @@ constexpr int kFinerSteps = 8;
 /// Factors on c0 tried by a proposal (beyond 4 the step (15) costs more than any h0 gains).
 constexpr double kSoundSpeedFactors[] = {1.0, 1.5, 2.0, 3.0, 4.0};
 
-/// The scales of `s` with h0 and c0 replaced.
-EntryScales withResolution(EntryScales s, double h0_m, double c0_ms, double sampling_k) {
+/// The scales of `s` with h0 and c0 replaced (the sampling depths of `cfg` follow h0).
+EntryScales withResolution(EntryScales s, double h0_m, double c0_ms, const CaseConfig& cfg) {
   s.h0_m = h0_m;
   s.c0_ms = c0_ms;
-  s.sampling_m = sampling_k * h0_m;
+  s.sampling_m = cfg.loads.sampling_k * h0_m;
+  s.profile_sampling_m =
+      cfg.output.profile_times_s.empty() ? 0.0 : cfg.output.profile_sampling_k * h0_m;
   return s;
 }
 
@@ -42,7 +44,7 @@ std::optional<ResolutionProposal> cheapestProposal(const CaseConfig& cfg, const 
     const double h0 = cfg.fluid.h0_m * std::pow(std::numbers::sqrt2, -k);
     for (const double factor : kSoundSpeedFactors) {
       const double c0 = cfg.fluid.c0_ms * factor;
-      const EntryScales candidate = withResolution(s, h0, c0, cfg.loads.sampling_k);
+      const EntryScales candidate = withResolution(s, h0, c0, cfg);
       const ExpectedErrors e = map.expected(candidate.mapPoint());
       if (e.force > bounds.force || e.peak > bounds.peak) continue;
       CaseConfig changed = cfg;
@@ -83,6 +85,15 @@ std::string describeScales(const EntryScales& s) {
       "# advice:   sampling distance d = %.3g mm = %.3g δ (the load integration averages "
       "the pressure over d)\n",
       1e3 * s.sampling_m, s.sampling_m / s.jet_root_m);
+  if (s.profile_sampling_m > 0.0) {
+    out += format(
+        "# advice:   profile sensors d = %.3g mm = %.3g δ (output.profile_sampling_k·h0)%s\n",
+        1e3 * s.profile_sampling_m, s.profile_sampling_m / s.jet_root_m,
+        s.profile_sampling_m > s.jet_root_m
+            ? ": deeper than the jet root, so the profile's peak depends on d (at 2 mm, 5 to 15 "
+              "points between k = 5 and 2; docs/validation/deadrise.md)"
+            : "");
+  }
   out += format("# advice:   contact-line speed ċ = %.3g m/s, Mach ċ/c0 = %.3g (c0 = %.4g m/s)\n",
                 s.contact_speed_ms, s.contact_speed_ms / s.c0_ms, s.c0_ms);
   return out;
@@ -125,7 +136,7 @@ std::optional<EntryScales> entryScales(const CaseConfig& cfg, const BodyConfig& 
   s.half_width_m = wagner.halfWidth(s.duration_s);
   s.jet_root_m = wagner.jetRootThickness(s.duration_s);
   s.contact_speed_ms = wagner.contactLineSpeed();
-  return withResolution(s, cfg.fluid.h0_m, cfg.fluid.c0_ms, cfg.loads.sampling_k);
+  return withResolution(s, cfg.fluid.h0_m, cfg.fluid.c0_ms, cfg);
 }
 
 std::vector<ResolutionAdvice> adviseResolution(const CaseConfig& cfg, const CostEstimate& estimate,

@@ -19,19 +19,20 @@ namespace slamsph::app {
 
 /// Wagner's scales of one body's entry.
 struct EntryScales {
-  std::string body;               ///< the body's name
-  double deadrise_deg = 0.0;      ///< deadrise at the keel, heel included [deg]
-  double speed_ms = 0.0;          ///< entry speed V (at contact; the largest up to the end) [m/s]
-  double contact_s = 0.0;         ///< time of first contact [s]
-  double duration_s = 0.0;        ///< time from contact to where the scales are taken [s]
-  bool knuckles_first = false;    ///< the knuckles wet before the end time (scales taken there)
-  double penetration_m = 0.0;     ///< V·t [m]
-  double half_width_m = 0.0;      ///< wetted half-width c [m]
-  double jet_root_m = 0.0;        ///< jet-root thickness δ [m]
-  double sampling_m = 0.0;        ///< sampling distance of the load integration d = k·h0 [m]
-  double contact_speed_ms = 0.0;  ///< ċ [m/s]
-  double h0_m = 0.0;              ///< the case's finest smoothing length [m]
-  double c0_ms = 0.0;             ///< the case's sound speed [m/s]
+  std::string body;                 ///< the body's name
+  double deadrise_deg = 0.0;        ///< deadrise at the keel, heel included [deg]
+  double speed_ms = 0.0;            ///< entry speed V (at contact; the largest up to the end) [m/s]
+  double contact_s = 0.0;           ///< time of first contact [s]
+  double duration_s = 0.0;          ///< time from contact to where the scales are taken [s]
+  bool knuckles_first = false;      ///< the knuckles wet before the end time (scales taken there)
+  double penetration_m = 0.0;       ///< V·t [m]
+  double half_width_m = 0.0;        ///< wetted half-width c [m]
+  double jet_root_m = 0.0;          ///< jet-root thickness δ [m]
+  double sampling_m = 0.0;          ///< sampling distance of the load integration d = k·h0 [m]
+  double profile_sampling_m = 0.0;  ///< depth of the profile sensors (0: no profiles) [m]
+  double contact_speed_ms = 0.0;    ///< ċ [m/s]
+  double h0_m = 0.0;                ///< the case's finest smoothing length [m]
+  double c0_ms = 0.0;               ///< the case's sound speed [m/s]
 
   /// The point of the accuracy map these scales fall on.
   MapPoint mapPoint() const {

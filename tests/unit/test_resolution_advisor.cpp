@@ -130,6 +130,29 @@ TEST(ResolutionAdvisor, NoScalesForAFlatBottomOrABodyThatNeverArrives) {
   EXPECT_FALSE(entryScales(cfg, body).has_value());
 }
 
+TEST(ResolutionAdvisor, ProfileSensorsDeeperThanTheJetRootAreFlagged) {
+  // 20° at 6.15 m/s to 6 ms: δ = ¼·V·t·tan β = 3.36 mm; h0 = 2 mm puts k = 5 at 10 mm (deeper
+  // than δ) and k = 1 at 2 mm (within it)
+  const std::vector<std::string> scene{"body.wedge.hull.deadrise_deg=20",
+                                       "body.wedge.hull.half_breadth_m=0.5", "time.end_s=0.006",
+                                       "fluid.h0_m=0.002"};
+  const auto text = [&](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), scene.begin(), scene.end());
+    const CaseConfig cfg = loadCase(sourcePath("cases/wedge30_constant_velocity.toml"), extra);
+    const auto advice = adviseResolution(cfg, estimateCost(cfg, 2));
+    return describeAdvice(cfg, advice).lines;
+  };
+  const std::string none = text({"output.profile_times_s=[]"});
+  EXPECT_EQ(none.find("profile sensors"), std::string::npos) << none;
+  const std::string deep = text({"output.profile_times_s=[0.006]"});
+  EXPECT_NE(deep.find("profile sensors d = 10 mm = 2.98 δ"), std::string::npos) << deep;
+  EXPECT_NE(deep.find("deeper than the jet root"), std::string::npos) << deep;
+  const std::string shallow =
+      text({"output.profile_times_s=[0.006]", "output.profile_sampling_k=1"});
+  EXPECT_NE(shallow.find("profile sensors d = 2 mm"), std::string::npos) << shallow;
+  EXPECT_EQ(shallow.find("deeper than the jet root"), std::string::npos) << shallow;
+}
+
 TEST(AccuracyMap, CoefficientsAreThoseOfTheFit) {
   const FlatJson fit = readFlatJson(sourcePath("docs/validation/deadrise/error_model.json"));
   const AccuracyMap map = measuredAccuracyMap();
