@@ -2,6 +2,7 @@
 """The hull's pressure peak of a constant-velocity wedge run instant by instant, and averaged.
 
     python3 tools/peak_series.py RUN [--window T0 T1]
+    python3 tools/peak_series.py --study STUDY [--csv PATH]
 
 RUN is the output folder of a run of cases/wedge30_constant_velocity.toml (any deadrise, h0) with
 hull profiles at several instants (`output.profile_times_s`, e.g. every 0.25 ms over 3-6 ms).
@@ -15,6 +16,12 @@ averages over the window:
                                 averaged on a grid of 0.01 in z/(V t), where the similarity
                                 solution says every instant has the same profile; its maximum
                                 (located by a parabola through three grid points).
+
+The window is the second half of the run unless given. With --study, one row per completed run
+of a study folder (its scene, ċ/c0, the jet-root thickness δ = ¼·V·t·tan β at the window's end
+over h0, and both averages with their errors) goes to PATH, by default
+docs/validation/deadrise/peak_study.csv, from which tools/accuracy_map.py fits the advisor's
+peak-pressure model.
 
 Exit status 2 on a missing or malformed input.
 """
@@ -108,27 +115,31 @@ def mean_profile_peak(profiles):
     return mean[i], grid[i]
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("run")
-    ap.add_argument("--window", nargs=2, type=float, default=(0.003, 0.006), metavar=("T0", "T1"))
-    args = ap.parse_args()
-    run = Path(args.run)
+class RunError(Exception):
+    """A run folder that cannot be summarised (missing or malformed input)."""
+
+
+def summarise(run, window=None):
+    """The peak of one run: its scene, the reference, every instant's peaks and both averages
+    over `window` (T0, T1) [s], by default the second half of the run (end_s/2 to end_s)."""
     try:
         case = run_outputs.read_case(run)
     except run_outputs.InputError as err:
-        print(f"peak_series: {err}", file=sys.stderr)
-        return 2
+        raise RunError(str(err)) from err
     try:
         body = case["body"][0]
         beta_deg = float(body["hull"]["deadrise_deg"])
         half_breadth = float(body["hull"]["half_breadth_m"])
         v = -float(body["vy_ms"])
         h0 = float(case["fluid"]["h0_m"])
+        c0 = float(case["fluid"]["c0_ms"]) if "c0_ms" in case["fluid"] else math.nan
+        end = float(case["time"]["end_s"]) if "end_s" in case.get("time", {}) else math.nan
     except (KeyError, IndexError, TypeError, ValueError) as err:
-        print(f"peak_series: {run}/case.toml is not a wedge at constant velocity: {err}",
-              file=sys.stderr)
-        return 2
+        raise RunError(f"{run}/case.toml is not a wedge at constant velocity: {err}") from err
+    if window is None:
+        if not math.isfinite(end):
+            raise RunError(f"{run}/case.toml has no time.end_s: give --window")
+        window = (0.5 * end, end)
     table = accuracy_map.similarity_table()
     cp_ref, eta_ref, _ = table.get(beta_deg, (None, None, None))
     source = "similarity"
@@ -137,36 +148,107 @@ def main():
         if derived is not None:
             cp_ref, eta_ref = (round(x, 4) for x in derived)
             source = "similarity, interpolated between the table's angles (derived_peak)"
-    files = sorted((run / "profiles").glob("*.csv"))
-    profiles, peaks = [], []
-    print(f"{run}: deadrise {beta_deg:g}°, h0 = {h0 * 1e3:g} mm, V = {v:g} m/s; "
-          f"{source} Cp_max = {cp_ref}, eta_max = {eta_ref}")
-    for path in files:
+    profiles, instants = [], []
+    for path in sorted((Path(run) / "profiles").glob("*.csv")):
         t = float(path.stem)
-        if t < args.window[0] - 1e-9 or t > args.window[1] + 1e-9:
+        if t < window[0] - 1e-9 or t > window[1] + 1e-9:
             continue
         faces = face_profiles(path, math.radians(beta_deg), v, t, h0, half_breadth)
-        cells = []
-        for zeta, cp in faces:
-            i = int(np.argmax(cp))
-            peaks.append((cp[i], zeta[i]))
-            cells.append(f"Cp {cp[i]:7.2f} at {zeta[i]:+.3f}")
+        instants.append((t, [(float(cp[int(np.argmax(cp))]), float(zeta[int(np.argmax(cp))]))
+                             for zeta, cp in faces]))
         profiles.extend(faces)
-        print(f"  t = {t * 1e3:5.2f} ms  " + "   ".join(cells))
+    peaks = [p for _, faces in instants for p in faces]
     if not peaks:
-        print(f"peak_series: {run}/profiles has no wet profile in the window", file=sys.stderr)
-        return 2
-
-    def versus(cp, eta):
-        if cp_ref is None:
-            return f"Cp {cp:.2f} at eta {eta:+.3f}"
-        return f"Cp {cp:.2f} ({cp / cp_ref - 1:+.1%}) at eta {eta:+.3f} ({eta - eta_ref:+.3f})"
-
+        raise RunError(f"{run}/profiles has no wet profile in the window")
+    beta = math.radians(beta_deg)
     cps = np.array([p[0] for p in peaks])
-    print(f"mean of the instants' peaks ({len(peaks)}): "
-          + versus(cps.mean(), float(np.mean([p[1] for p in peaks])))
-          + f"; their scatter (std / mean) {cps.std() / cps.mean():.1%}")
-    print("peak of the mean profile: " + versus(*mean_profile_peak(profiles)))
+    return {"run": str(run), "beta_deg": beta_deg, "h0": h0, "v": v, "c0": c0, "window": window,
+            "source": source, "cp_ref": cp_ref, "eta_ref": eta_ref, "instants": instants,
+            "mean_peaks": (float(cps.mean()), float(np.mean([p[1] for p in peaks]))),
+            "scatter": float(cps.std() / cps.mean()), "mean_profile": mean_profile_peak(profiles),
+            "mach": 0.5 * math.pi * v / math.tan(beta) / c0,
+            "jet_root_over_h0": 0.25 * v * window[1] * math.tan(beta) / h0}
+
+
+def versus(cp, eta, cp_ref, eta_ref):
+    """Cp and eta, with their errors where there is a reference."""
+    if cp_ref is None:
+        return f"Cp {cp:.2f} at eta {eta:+.3f}"
+    return f"Cp {cp:.2f} ({cp / cp_ref - 1:+.1%}) at eta {eta:+.3f} ({eta - eta_ref:+.3f})"
+
+
+def print_run(r):
+    print(f"{r['run']}: deadrise {r['beta_deg']:g}°, h0 = {r['h0'] * 1e3:g} mm, V = {r['v']:g} "
+          f"m/s; {r['source']} Cp_max = {r['cp_ref']}, eta_max = {r['eta_ref']}")
+    for t, faces in r["instants"]:
+        cells = [f"Cp {cp:7.2f} at {zeta:+.3f}" for cp, zeta in faces]
+        print(f"  t = {t * 1e3:5.2f} ms  " + "   ".join(cells))
+    n = sum(len(faces) for _, faces in r["instants"])
+    print(f"mean of the instants' peaks ({n}): " + versus(*r["mean_peaks"], r["cp_ref"],
+                                                           r["eta_ref"])
+          + f"; their scatter (std / mean) {r['scatter']:.1%}")
+    print("peak of the mean profile: " + versus(*r["mean_profile"], r["cp_ref"], r["eta_ref"]))
+
+
+STUDY_COLUMNS = ["deadrise_deg", "h0_m", "c0_ms", "window_start_s", "window_end_s", "mach",
+                 "jet_root_over_h0", "peaks", "cp_ref", "eta_ref", "cp_mean_profile",
+                 "cp_mean_profile_err", "eta_mean_profile", "eta_mean_profile_err",
+                 "cp_mean_peaks", "cp_mean_peaks_err", "eta_mean_peaks", "eta_mean_peaks_err",
+                 "scatter"]
+
+
+def study_row(r):
+    """One row of peak_study.csv (errors empty without a reference)."""
+    cp_p, eta_p = r["mean_profile"]
+    cp_m, eta_m = r["mean_peaks"]
+    ref = r["cp_ref"] is not None
+    rel = (lambda x: x / r["cp_ref"] - 1.0) if ref else (lambda x: math.nan)
+    off = (lambda x: x - r["eta_ref"]) if ref else (lambda x: math.nan)
+    return [r["beta_deg"], r["h0"], r["c0"], r["window"][0], r["window"][1], r["mach"],
+            r["jet_root_over_h0"], sum(len(f) for _, f in r["instants"]),
+            r["cp_ref"] if ref else math.nan, r["eta_ref"] if ref else math.nan, cp_p, rel(cp_p),
+            eta_p, off(eta_p), cp_m, rel(cp_m), eta_m, off(eta_m), r["scatter"]]
+
+
+def write_study(study, out_csv):
+    """peak_study.csv of every completed run of a study folder (STUDY/runs/*), in grid order."""
+    runs = sorted((Path(study) / "runs").iterdir(), key=lambda p: int(p.name.split("_")[0]))
+    rows = []
+    for run in runs:
+        try:
+            rows.append(study_row(summarise(run)))
+        except RunError as err:
+            print(f"peak_series: skipped: {err}", file=sys.stderr)
+    if not rows:
+        raise RunError(f"{study}/runs holds no run with profiles")
+    text = ",".join(STUDY_COLUMNS) + "\n"
+    text += "".join(",".join("" if isinstance(x, float) and math.isnan(x) else f"{x:.7g}"
+                             for x in row) + "\n" for row in rows)
+    Path(out_csv).write_text(text)
+    return len(rows)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("run", nargs="?")
+    ap.add_argument("--window", nargs=2, type=float, default=None, metavar=("T0", "T1"),
+                    help="default: the second half of the run")
+    ap.add_argument("--study", help="a study folder: write its runs' rows to --csv")
+    ap.add_argument("--csv", default=str(accuracy_map.TOOLS.parent / "docs" / "validation" /
+                                         "deadrise" / "peak_study.csv"))
+    args = ap.parse_args()
+    if (args.run is None) == (args.study is None):
+        print("peak_series: give one RUN or --study STUDY", file=sys.stderr)
+        return 2
+    try:
+        if args.study:
+            n = write_study(args.study, args.csv)
+            print(f"wrote {n} rows to {args.csv}")
+        else:
+            print_run(summarise(Path(args.run), args.window))
+    except RunError as err:
+        print(f"peak_series: {err}", file=sys.stderr)
+        return 2
     return 0
 
 

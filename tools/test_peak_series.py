@@ -25,6 +25,9 @@ import peak_series  # noqa: E402
 V, BETA, H0, HALF_BREADTH = 6.15, 30.0, 0.002, 0.5
 CASE = f"""[fluid]
 h0_m = {H0}
+c0_ms = 640.0
+[time]
+end_s = 0.006
 [[body]]
 name = "wedge"
 vy_ms = {-V}
@@ -88,6 +91,28 @@ class PeakSeries(unittest.TestCase):
         self.assertAlmostEqual(eta_a, 0.4, delta=0.01)  # the mean of the three places
         # three peaks 0.35 apart, each 0.5 wide: their mean peaks at (1 + 2·e^−0.49)/3 = 0.74
         self.assertLess(cp_b, 0.8 * 7.0)
+
+    def test_a_study_gets_one_row_per_run_with_its_scales(self):
+        with tempfile.TemporaryDirectory() as d:
+            for i, zeta in enumerate((0.4, 0.45)):
+                write_run(Path(d) / "runs" / f"{i}_x", [(t, zeta) for t in (0.003, 0.0045, 0.006)])
+            (Path(d) / "runs" / "2_unfinished").mkdir()  # no case.toml: skipped
+            out = Path(d) / "peak_study.csv"
+            sys.argv = ["peak_series.py", "--study", d, "--csv", str(out)]
+            with redirect_stdout(io.StringIO()):
+                self.assertEqual(peak_series.main(), 0)
+            lines = out.read_text().splitlines()
+        self.assertEqual(len(lines), 3)
+        row = dict(zip(lines[0].split(","), lines[2].split(",")))
+        self.assertEqual(float(row["deadrise_deg"]), BETA)
+        # δ = ¼·V·t·tan β at the window's end (6 ms) over h0, and ċ/c0 = (π/2)·V/tan β/c0
+        self.assertAlmostEqual(float(row["jet_root_over_h0"]),
+                               0.25 * V * 0.006 * math.tan(math.radians(BETA)) / H0, places=5)
+        self.assertAlmostEqual(float(row["mach"]),
+                               0.5 * math.pi * V / math.tan(math.radians(BETA)) / 640.0, places=6)
+        self.assertAlmostEqual(float(row["cp_mean_profile_err"]), 7.0 / 6.927 - 1.0, delta=0.02)
+        self.assertAlmostEqual(float(row["eta_mean_peaks"]), 0.45, delta=0.01)
+        self.assertEqual(int(row["peaks"]), 6)  # three instants, two faces
 
     def test_the_interpolated_reference_recovers_a_tabulated_angle_left_out(self):
         import accuracy_map  # noqa: E402
