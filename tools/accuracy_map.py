@@ -17,6 +17,10 @@ each run's run.json). Writes into --out:
                     pointwise force error of each estimate (force: pressure, ghost; r = V t/h0) and
                     to the Cp_max error (r = delta/h0), with the range of the runs
                     (apps/run/AccuracyMap.cpp holds the same coefficients; a unit test compares);
+                    with --peak-study CSV (tools/peak_series.py --study over
+                    cases/studies/peak_pressure.toml) the peak model is instead ln e = k0 +
+                    k_res ln(delta/h0) fitted to the error of the time-mean profile's peak of
+                    those runs, with their own range ("peak_range");
   convergence.png   pointwise force error against h0 per deadrise and c0, both estimates;
   model.png         the fitted model against the measured errors.
 
@@ -209,6 +213,31 @@ def model_json(rows):
     return out
 
 
+def peak_study_model(path):
+    """The peak model from peak_study.csv: ln e = k0 + k_res ln(delta/h0) over its runs (e the
+    error of the time-mean profile's peak, 13 instants and two faces a run), and their range.
+    One run's peak scatters by 10-20 % from one instant to the next, so the map's two-instant
+    peak leaves a residual of a factor 6.5 in its four-coefficient fit; averaged over the
+    instants the error follows the jet root's resolution alone. The study holds the contact line
+    at Mach 0.02-0.09 (c0 = 640 m/s): too narrow a range to fit a Mach term, so there is none."""
+    with Path(path).open() as f:
+        rows = [r for r in csv.DictReader(f) if r.get("cp_mean_profile_err")]
+    if len(rows) < 3:
+        fail(f"{path}: fewer than three runs with a reference")
+    r = np.array([float(x["jet_root_over_h0"]) for x in rows])
+    err = np.abs([float(x["cp_mean_profile_err"]) for x in rows])
+    mach = np.array([float(x["mach"]) for x in rows])
+    design = np.column_stack([np.ones_like(r), np.log(r)])
+    coef, *_ = np.linalg.lstsq(design, np.log(err), rcond=None)
+    res = design @ coef - np.log(err)
+    model = {"resolution": "jet_root_over_h0", "k0": float(coef[0]), "k_mach": 0.0,
+             "k_res": float(coef[1]), "k_cross": 0.0, "rms_log": float(np.sqrt(np.mean(res**2))),
+             "runs": len(rows), "source": f"{Path(path).name}: the time-mean profile's peak"}
+    rng = {"mach": [float(mach.min()), float(mach.max())],
+           "jet_root_over_h0": [float(r.min()), float(r.max())]}
+    return model, rng
+
+
 def model_at(coef, mach, r):
     lm, lr = np.log(mach), np.log(r)
     return np.exp(coef["k0"] + coef["k_mach"] * lm + coef["k_res"] * lr
@@ -258,7 +287,7 @@ def markdown(rows, model):
         lines.append(f"* {name} model: ln e = {c['k0']:.3f} {c['k_mach']:+.3f}·ln M "
                      f"{c['k_res']:+.3f}·ln r {c['k_cross']:+.3f}·ln M·ln r, M = ċ/c0, r = {r}; "
                      f"residual {c['rms_log']:.2f} in ln e (a factor {math.exp(c['rms_log']):.2f}) "
-                     f"over {c['runs']} runs")
+                     f"over {c['runs']} runs" + (f" of {c['source']}" if "source" in c else ""))
     return "\n".join(lines) + "\n"
 
 
@@ -299,14 +328,19 @@ def plot_convergence(rows, path):
     plt.close(fig)
 
 
-def plot_model(rows, model, path):
+def plot_model(rows, model, path, peak_points=None):
+    """The models against the runs they were fitted to; `peak_points` (mach, delta/h0, error)
+    of the peak study, when the peak model comes from it."""
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.5))
     mach = np.array([x["mach"] for x in rows])
     meas = measured_errors(rows)
     for ax, name in zip(axes, ("force", "ghost", "peak")):
         r = np.array([x[model[name]["resolution"]] for x in rows])
-        pred = model_at(model[name], mach, r)
-        ax.loglog(pred, meas[name], "o")
+        m, measured = mach, meas[name]
+        if name == "peak" and peak_points is not None:
+            m, r, measured = (np.array(v) for v in zip(*peak_points))
+        pred = model_at(model[name], m, r)
+        ax.loglog(pred, measured, "o")
         lim = [1e-3, 1.0]
         ax.loglog(lim, lim, "k-", lw=0.8)
         ax.loglog(lim, [2 * v for v in lim], "k:", lw=0.8)
@@ -330,6 +364,10 @@ def cpp_snippet(model):
     rng = model["range"]
     for key in ("mach", "penetration_over_h0", "jet_root_over_h0"):
         lines.append(f"  map.{key}_range = {{{rng[key][0]:.7g}, {rng[key][1]:.7g}}};")
+    peak = model.get("peak_range", {"mach": rng["mach"],
+                                    "jet_root_over_h0": rng["jet_root_over_h0"]})
+    for key in ("mach", "jet_root_over_h0"):
+        lines.append(f"  map.peak_{key}_range = {{{peak[key][0]:.7g}, {peak[key][1]:.7g}}};")
     return "\n".join(lines)
 
 
@@ -347,15 +385,24 @@ def main():
     ap.add_argument("study", type=Path)
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--doc", type=Path)
+    ap.add_argument("--peak-study", type=Path,
+                    help="peak_study.csv: fit the peak model to it instead of the map's peaks")
     args = ap.parse_args()
     rows = map_rows(args.study)
     model = model_json(rows)
+    peak_points = None
+    if args.peak_study:
+        model["peak"], model["peak_range"] = peak_study_model(args.peak_study)
+        with args.peak_study.open() as f:
+            peak_points = [(float(x["mach"]), float(x["jet_root_over_h0"]),
+                            abs(float(x["cp_mean_profile_err"])))
+                           for x in csv.DictReader(f) if x.get("cp_mean_profile_err")]
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "study.csv").write_text((args.study / "study.csv").read_text())
     write_csv(rows, args.out / "accuracy_map.csv")
     (args.out / "error_model.json").write_text(json.dumps(model, indent=2) + "\n")
     plot_convergence(rows, args.out / "convergence.png")
-    plot_model(rows, model, args.out / "model.png")
+    plot_model(rows, model, args.out / "model.png", peak_points)
     if args.doc:
         replace_section(args.doc, markdown(rows, model))
     print(markdown(rows, model))

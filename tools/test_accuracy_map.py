@@ -36,6 +36,23 @@ class Fit(unittest.TestCase):
 
 
 class MapRows(unittest.TestCase):
+    def test_peak_study_model_recovers_a_power_law_in_the_jet_root(self):
+        r = np.array([0.6, 0.9, 1.3, 2.0, 3.5])
+        err = -0.3 * r**-0.8  # readings below the reference: the model takes the magnitude
+        with tempfile.TemporaryDirectory() as d:
+            path = Path(d) / "peak_study.csv"
+            lines = ["mach,jet_root_over_h0,cp_mean_profile_err"]
+            lines += [f"{0.02 + 0.01 * i},{x},{e}" for i, (x, e) in enumerate(zip(r, err))]
+            lines.append("0.05,1.0,")  # an angle without a reference: left out
+            path.write_text("\n".join(lines) + "\n")
+            model, rng = accuracy_map.peak_study_model(path)
+        self.assertAlmostEqual(model["k0"], math.log(0.3), places=9)
+        self.assertAlmostEqual(model["k_res"], -0.8, places=9)
+        self.assertEqual((model["k_mach"], model["k_cross"], model["runs"]), (0.0, 0.0, 5))
+        self.assertLess(model["rms_log"], 1e-9)
+        self.assertEqual(rng["jet_root_over_h0"], [0.6, 3.5])
+        self.assertAlmostEqual(rng["mach"][1], 0.06)
+
     def test_scales_of_a_constructed_row(self):
         beta, v, t, h0 = math.radians(20.0), 6.15, 0.006, 0.004
         z_peak = (0.5087 - 1.0 + 1.0) * v * t  # eta_max V t above the still-water level

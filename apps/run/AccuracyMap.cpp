@@ -17,15 +17,16 @@ ExpectedErrors AccuracyMap::expected(const MapPoint& x) const {
   ExpectedErrors e;
   e.extrapolated = !mach_range.contains(x.mach) ||
                    !penetration_over_h0_range.contains(x.penetration_over_h0) ||
-                   !jet_root_over_h0_range.contains(x.jet_root_over_h0);
+                   !peak_mach_range.contains(x.mach) ||
+                   !peak_jet_root_over_h0_range.contains(x.jet_root_over_h0);
   // Outside the runs: the force models, power laws whose exponents the map pins down (residual
   // ×1.3), are extrapolated; the peak model, which scatters by ×6.5 and whose exponent in δ/h0 is
   // steep, is held at the edge of its range, so a finer h0 than any run is expected to do no
   // better for the peak than the best of them.
   const auto clamp = [](double v, const MeasureRange& r) { return std::clamp(v, r.min, r.max); };
-  const MapPoint inside{clamp(x.mach, mach_range),
+  const MapPoint inside{clamp(x.mach, peak_mach_range),
                         clamp(x.penetration_over_h0, penetration_over_h0_range),
-                        clamp(x.jet_root_over_h0, jet_root_over_h0_range)};
+                        clamp(x.jet_root_over_h0, peak_jet_root_over_h0_range)};
   e.force = force.at(x);
   e.ghost = ghost.at(x);
   e.peak = peak.at(inside);
@@ -42,6 +43,8 @@ AccuracyMap measuredAccuracyMap() {
   map.mach_range = {0.03597754, 0.3424177};
   map.penetration_over_h0_range = {6.589286, 18.45};
   map.jet_root_over_h0_range = {0.2904672, 3.870347};
+  map.peak_mach_range = {0.03597754, 0.3424177};
+  map.peak_jet_root_over_h0_range = {0.2904672, 3.870347};
   return map;
 }
 

@@ -62,16 +62,18 @@ struct MeasureRange {
 
 /// The measured map: a model per error measure and the range of the runs it was fitted to.
 struct AccuracyMap {
-  ErrorModel force;                        ///< pointwise force error, pressure estimate
-  ErrorModel ghost;                        ///< pointwise force error, ghost-exchange estimate
-  ErrorModel peak;                         ///< peak-pressure error
-  MeasureRange mach_range;                 ///< ċ/c0 of the runs
-  MeasureRange penetration_over_h0_range;  ///< V·t/h0 of the runs
-  MeasureRange jet_root_over_h0_range;     ///< δ/h0 of the runs
+  ErrorModel force;                          ///< pointwise force error, pressure estimate
+  ErrorModel ghost;                          ///< pointwise force error, ghost-exchange estimate
+  ErrorModel peak;                           ///< peak-pressure error
+  MeasureRange mach_range;                   ///< ċ/c0 of the runs
+  MeasureRange penetration_over_h0_range;    ///< V·t/h0 of the runs
+  MeasureRange jet_root_over_h0_range;       ///< δ/h0 of the runs
+  MeasureRange peak_mach_range;              ///< ċ/c0 of the runs the peak model was fitted to
+  MeasureRange peak_jet_root_over_h0_range;  ///< δ/h0 of the runs the peak model was fitted to
 
   /// The errors expected at `x`. Outside the measured range (`extrapolated` set) the force
-  /// models are extrapolated and the peak model is held at the range's edge (each measure
-  /// clamped to its range).
+  /// models are extrapolated and the peak model is held at the edge of its own range (each
+  /// measure clamped to it).
   ExpectedErrors expected(const MapPoint& x) const;
 };
 

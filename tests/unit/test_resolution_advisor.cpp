@@ -180,6 +180,15 @@ TEST(AccuracyMap, CoefficientsAreThoseOfTheFit) {
   expectRange("mach", map.mach_range);
   expectRange("penetration_over_h0", map.penetration_over_h0_range);
   expectRange("jet_root_over_h0", map.jet_root_over_h0_range);
+  // the peak model's own range where it was fitted to the peak study, else the map's
+  const bool own = fit.numbers.count("peak_range.mach.0") > 0;
+  const auto expectPeakRange = [&](const char* name, const MeasureRange& r) {
+    const std::string k = std::string(own ? "peak_range." : "range.") + name;
+    EXPECT_NEAR(r.min, fit.numbers.at(k + ".0"), 1e-6 * r.min) << name;
+    EXPECT_NEAR(r.max, fit.numbers.at(k + ".1"), 1e-6 * r.max) << name;
+  };
+  expectPeakRange("mach", map.peak_mach_range);
+  expectPeakRange("jet_root_over_h0", map.peak_jet_root_over_h0_range);
 }
 
 TEST(AccuracyMap, ForceErrorFallsWithFinerH0InsideTheMap) {
@@ -196,15 +205,21 @@ TEST(AccuracyMap, ForceErrorFallsWithFinerH0InsideTheMap) {
 
 TEST(AccuracyMap, OutsideTheRangeThePeakIsHeldAtTheEdge) {
   const AccuracyMap map = measuredAccuracyMap();
-  const MapPoint edge{map.mach_range.min, map.penetration_over_h0_range.max,
-                      map.jet_root_over_h0_range.max};
-  const MapPoint beyond{0.5 * edge.mach, 4.0 * edge.penetration_over_h0,
-                        4.0 * edge.jet_root_over_h0};
+  // a point inside the force models' range and the peak model's (they overlap)
+  const double mach = std::max(map.mach_range.min, map.peak_mach_range.min);
+  const double jet = std::min(map.jet_root_over_h0_range.max, map.peak_jet_root_over_h0_range.max);
+  ASSERT_LE(mach, std::min(map.mach_range.max, map.peak_mach_range.max));
+  ASSERT_GE(jet, std::max(map.jet_root_over_h0_range.min, map.peak_jet_root_over_h0_range.min));
+  const MapPoint edge{mach, map.penetration_over_h0_range.max, jet};
+  const MapPoint beyond{0.5 * map.peak_mach_range.min, 4.0 * edge.penetration_over_h0,
+                        4.0 * map.peak_jet_root_over_h0_range.max};
   EXPECT_FALSE(map.expected(edge).extrapolated);
   EXPECT_TRUE(map.expected(beyond).extrapolated);
-  // the peak no better than at the edge (the same figure, exactly); the force extrapolated,
-  // lower with the finer resolution
-  EXPECT_EQ(map.expected(beyond).peak, map.expected(edge).peak);
+  // the peak no better than at the edge of its own range (the same figure, exactly); the force
+  // extrapolated, lower with the finer resolution
+  const MapPoint peak_edge{map.peak_mach_range.min, edge.penetration_over_h0,
+                           map.peak_jet_root_over_h0_range.max};
+  EXPECT_EQ(map.expected(beyond).peak, map.expected(peak_edge).peak);
   EXPECT_LT(map.expected(beyond).force, map.expected(edge).force);
 }
 
