@@ -103,9 +103,9 @@ std::string describeScales(const EntryScales& s) {
 std::string describeExpected(const char* what, const ExpectedErrors& e, const AccuracyMap& map) {
   return format(
       "# advice:   %s: pointwise force %.2g %% (pressure estimate, Fy; ghost estimate "
-      "%.2g %%), each within ×%.1f; peak pressure %.2g %%, within ×%.0f (a rough guide: "
-      "one profile's peak scatters by 13-38 %% from one instant to the next at h0 = 2-2.8 mm, "
-      "docs/validation/deadrise.md; average profiles over time, tools/peak_series.py)%s\n",
+      "%.2g %%), each within ×%.1f; peak pressure %.2g %%, within ×%.1f (the peak of the hull "
+      "profile averaged over the run's second half, sensors 5 h0 deep: tools/peak_series.py; "
+      "one instant's peak scatters by 10-20 %% about it)%s\n",
       what, 100.0 * e.force, 100.0 * e.ghost, std::exp(map.force.rms_log), 100.0 * e.peak,
       std::exp(map.peak.rms_log),
       e.extrapolated ? "; outside the measured range: force extrapolated, peak held at the "
