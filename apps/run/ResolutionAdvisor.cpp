@@ -90,7 +90,7 @@ std::string describeScales(const EntryScales& s) {
         "# advice:   profile sensors d = %.3g mm = %.3g δ (output.profile_sampling_k·h0)%s\n",
         1e3 * s.profile_sampling_m, s.profile_sampling_m / s.jet_root_m,
         s.profile_sampling_m > s.jet_root_m
-            ? ": deeper than the jet root, so the profile's peak depends on d (at 2 mm, 5 to 15 "
+            ? ": deeper than the jet root, so the profile's peak depends on d (at 2 mm, 6 to 26 "
               "points between k = 5 and 2; docs/validation/deadrise.md)"
             : "");
   }
