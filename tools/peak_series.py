@@ -76,8 +76,9 @@ def derived_peak(beta_deg, table):
     return ratio * generalised_wagner_cp(beta_deg), parabola([table[b][1] for b in nodes])
 
 
-def face_profiles(csv_path, beta, v, t, h0, half_breadth):
-    """[(zeta, cp)] of both bottom faces of one profile: the 2 h0 running mean, as the map."""
+def face_profiles(csv_path, beta, v, t, h0, half_breadth, window_h0=accuracy_map.PEAK_WINDOW_H0):
+    """[(zeta, cp)] of both bottom faces of one profile: the running mean over window_h0·h0 (2,
+    as the map; 0: the sensors' own readings)."""
     data = np.genfromtxt(csv_path, delimiter=",", names=True)
     keel = -v * t
     knuckle = keel + half_breadth * math.tan(beta)
@@ -90,8 +91,8 @@ def face_profiles(csv_path, beta, v, t, h0, half_breadth):
         z = data["z"][m][order]
         s = np.hypot(data["x"][m][order], z - keel)
         p = data["P"][m][order]
-        half = 0.5 * accuracy_map.PEAK_WINDOW_H0 * h0
-        mean = np.array([p[np.abs(s - sk) <= half].mean() for sk in s])
+        half = 0.5 * window_h0 * h0
+        mean = np.array([p[np.abs(s - sk) <= half].mean() for sk in s]) if half > 0.0 else p
         out.append((z / (v * t), mean / (0.5 * accuracy_map.RHO * v * v)))
     return out
 
@@ -119,9 +120,10 @@ class RunError(Exception):
     """A run folder that cannot be summarised (missing or malformed input)."""
 
 
-def summarise(run, window=None):
+def summarise(run, window=None, window_h0=accuracy_map.PEAK_WINDOW_H0):
     """The peak of one run: its scene, the reference, every instant's peaks and both averages
-    over `window` (T0, T1) [s], by default the second half of the run (end_s/2 to end_s)."""
+    over `window` (T0, T1) [s], by default the second half of the run (end_s/2 to end_s), of the
+    profiles' running mean over window_h0·h0 along the face."""
     try:
         case = run_outputs.read_case(run)
     except run_outputs.InputError as err:
@@ -153,7 +155,7 @@ def summarise(run, window=None):
         t = float(path.stem)
         if t < window[0] - 1e-9 or t > window[1] + 1e-9:
             continue
-        faces = face_profiles(path, math.radians(beta_deg), v, t, h0, half_breadth)
+        faces = face_profiles(path, math.radians(beta_deg), v, t, h0, half_breadth, window_h0)
         instants.append((t, [(float(cp[int(np.argmax(cp))]), float(zeta[int(np.argmax(cp))]))
                              for zeta, cp in faces]))
         profiles.extend(faces)
@@ -233,6 +235,8 @@ def main():
     ap.add_argument("run", nargs="?")
     ap.add_argument("--window", nargs=2, type=float, default=None, metavar=("T0", "T1"),
                     help="default: the second half of the run")
+    ap.add_argument("--running-mean-h0", type=float, default=accuracy_map.PEAK_WINDOW_H0,
+                    help="running mean along the face, in h0 (default 2, the map's; 0: none)")
     ap.add_argument("--study", help="a study folder: write its runs' rows to --csv")
     ap.add_argument("--csv", default=str(accuracy_map.TOOLS.parent / "docs" / "validation" /
                                          "deadrise" / "peak_study.csv"))
@@ -245,7 +249,7 @@ def main():
             n = write_study(args.study, args.csv)
             print(f"wrote {n} rows to {args.csv}")
         else:
-            print_run(summarise(Path(args.run), args.window))
+            print_run(summarise(Path(args.run), args.window, args.running_mean_h0))
     except RunError as err:
         print(f"peak_series: {err}", file=sys.stderr)
         return 2

@@ -83,6 +83,14 @@ class PeakSeries(unittest.TestCase):
         for eta in (eta_a, eta_b):
             self.assertAlmostEqual(eta, 0.4, delta=0.01)
 
+    def test_without_the_running_mean_the_peak_is_the_samples_own(self):
+        with tempfile.TemporaryDirectory() as d:
+            write_run(Path(d), [(t, 0.4) for t in (0.003, 0.0045, 0.006)])
+            r = peak_series.summarise(Path(d), window_h0=0.0)
+        # 0.1 %: the samples are 0.5 mm apart on a peak 0.5·V·t wide, the parabola's vertex
+        self.assertAlmostEqual(r["mean_profile"][0], 7.0, delta=0.007)
+        self.assertAlmostEqual(r["mean_peaks"][0], 7.0, delta=0.007)
+
     def test_a_wandering_peak_lowers_the_mean_profile_only(self):
         with tempfile.TemporaryDirectory() as d:
             write_run(Path(d), [(0.003, 0.05), (0.0045, 0.4), (0.006, 0.75)])
