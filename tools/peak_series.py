@@ -43,12 +43,13 @@ GRID = 0.01  # z/(V t) spacing of the mean profile: 0.4 mm at 6 ms and 6.15 m/s,
 
 def generalised_wagner_cp(beta_deg):
     """Cp_max of the generalised Wagner pressure (tools/wagner.py) on a wedge of deadrise beta at
-    constant speed: the peak just below the contact line, the same at every instant."""
-    beta, v, t = math.radians(beta_deg), 1.0, 1.0
-    c = wagner.wetted_half_width(v * t, beta)
-    x = np.linspace(0.0, c * (1.0 - 1e-7), 400001)
-    p = wagner.generalised_pressure(x, v, 0.0, c, wagner.wetted_half_width_rate(v, beta), 1.0)
-    return float(p.max() / 0.5)
+    constant speed: its value at wagner.peak_abscissa, the same at every instant."""
+    beta, v, rho = math.radians(beta_deg), 1.0, 1.0
+    c = wagner.wetted_half_width(v * 1.0, beta)
+    cdot = wagner.wetted_half_width_rate(v, beta)
+    x = wagner.peak_abscissa(v, 0.0, c, cdot, rho)
+    return float(wagner.generalised_pressure(np.array([x]), v, 0.0, c, cdot, rho)[0]
+                 / (0.5 * rho * v * v))
 
 
 def derived_peak(beta_deg, table):
@@ -156,8 +157,8 @@ def summarise(run, window=None, window_h0=accuracy_map.PEAK_WINDOW_H0):
         if t < window[0] - 1e-9 or t > window[1] + 1e-9:
             continue
         faces = face_profiles(path, math.radians(beta_deg), v, t, h0, half_breadth, window_h0)
-        instants.append((t, [(float(cp[int(np.argmax(cp))]), float(zeta[int(np.argmax(cp))]))
-                             for zeta, cp in faces]))
+        tops = [int(np.argmax(cp)) for _, cp in faces]
+        instants.append((t, [(float(cp[i]), float(zeta[i])) for (zeta, cp), i in zip(faces, tops)]))
         profiles.extend(faces)
     peaks = [p for _, faces in instants for p in faces]
     if not peaks:

@@ -20,9 +20,9 @@ ExpectedErrors AccuracyMap::expected(const MapPoint& x) const {
                    !peak_mach_range.contains(x.mach) ||
                    !peak_jet_root_over_h0_range.contains(x.jet_root_over_h0);
   // Outside the runs: the force models, power laws whose exponents the map pins down (residual
-  // ×1.3), are extrapolated; the peak model (residual ×1.4) is held at the edge of its range, so
-  // a finer h0 than any run is expected to do no better for the peak than the best of them: the
-  // peak's reading is limited by the sensor's fixed width as well as by h0.
+  // ×1.3), are extrapolated; the peak model (residual ×1.4, from 10 runs whose error falls only
+  // slowly within one angle) is held at the edge of its range, so a finer h0 than any run is
+  // expected to do no better for the peak than the best of them.
   const auto clamp = [](double v, const MeasureRange& r) { return std::clamp(v, r.min, r.max); };
   const MapPoint inside{clamp(x.mach, peak_mach_range),
                         clamp(x.penetration_over_h0, penetration_over_h0_range),

@@ -13,13 +13,12 @@ constexpr const char* kNext = "next_profile";
 }
 
 ProfilesOutput::ProfilesOutput(const CaseConfig& cfg, const std::string& out_dir)
-    : out_dir_(out_dir),
-      times_(cfg.output.profile_times_s),
-      points_(cfg.output.profile_points),
-      sampling_k_(cfg.output.profile_sampling_k),
-      width_m_(cfg.output.profile_width_m),
-      h0_(cfg.fluid.h0_m),
-      gravity_(cfg.physics.gravity ? cfg.physics.gravity_ms2 : 0.0) {}
+    : out_dir_(out_dir), times_(cfg.output.profile_times_s), points_(cfg.output.profile_points) {
+  sensor_.h_m = cfg.fluid.h0_m;
+  sensor_.k = cfg.output.profile_sampling_k;
+  sensor_.width_m = cfg.output.profile_width_m;
+  sensor_.gravity_mps2 = cfg.physics.gravity ? cfg.physics.gravity_ms2 : 0.0;
+}
 
 void ProfilesOutput::start(RunContext& c) {
   std::size_t next = 0;  // times before the start (a ballistic start skips them) are dropped
@@ -50,17 +49,12 @@ void ProfilesOutput::write(double t, coupling::CoupledSystem& system) const {
   const fluid::ParticleSet& ps = system.fluid().particles();
   for (std::size_t k = 0; k < system.bodies().size(); ++k) {
     const coupling::CoupledBody& b = system.bodies()[k];
-    fluid::SensorParams prm;
-    prm.h_m = h0_;
-    prm.k = sampling_k_;
-    prm.width_m = width_m_;
-    prm.gravity_mps2 = gravity_;
     std::vector<double> s(static_cast<std::size_t>(points_));
     const double per = b.hull.perimeter();
     for (std::size_t i = 0; i < s.size(); ++i)
       s[i] = per * (i + 0.5) / s.size();
-    const auto rows = system.nearHull(k, fluid::sensorCandidateDistance(ps, prm));
-    const auto profile = fluid::pressureProfile(ps, b.hull, b.state.pose(), prm, s, rows);
+    const auto rows = system.nearHull(k, fluid::sensorCandidateDistance(ps, sensor_));
+    const auto profile = fluid::pressureProfile(ps, b.hull, b.state.pose(), sensor_, s, rows);
     char name[96];
     std::snprintf(name, sizeof name, "%s%s%.6f.csv",
                   system.bodies().size() == 1 ? "" : b.name.c_str(),

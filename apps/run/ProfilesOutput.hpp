@@ -7,6 +7,7 @@
 
 #include "apps/case/CaseConfig.hpp"
 #include "apps/run/RunOutput.hpp"
+#include "fluid/PressureSensor.hpp"
 
 namespace slamsph::app {
 
@@ -27,8 +28,7 @@ class ProfilesOutput : public RunOutput {
   std::string out_dir_;
   std::vector<double> times_;
   int points_;
-  double sampling_k_, width_m_;
-  double h0_, gravity_;
+  fluid::SensorParams sensor_;  ///< every profile point's sensor (h0, depth, width, gravity)
 };
 
 }  // namespace slamsph::app
