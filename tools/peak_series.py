@@ -117,6 +117,31 @@ def mean_profile_peak(profiles):
     return mean[i], grid[i]
 
 
+def sensor_attenuation(beta_deg, v, times, h0, width, window_h0=accuracy_map.PEAK_WINDOW_H0):
+    """How much the measurement itself lowers a peak: the generalised Wagner pressure (tools/
+    wagner.py, independent of SPH) at the given instants, averaged along the hull over a sensor
+    of `width` [m] and then over the running mean of window_h0·h0, through mean_profile_peak as
+    the runs are; returns that peak over the point peak, less one (e.g. -0.04). The generalised
+    Wagner peak is as narrow as the similarity solution's (both about δ wide), so this is the
+    share of a run's error that comes from its sensor's width, not from its flow."""
+    beta = math.radians(beta_deg)
+    profiles = []
+    for t in times:
+        c = wagner.wetted_half_width(v * t, beta)
+        cdot = wagner.wetted_half_width_rate(v, beta)
+        s_end = c / math.cos(beta)
+        ds = min(width, window_h0 * h0 if window_h0 > 0.0 else width) / 40.0
+        s = np.arange(0.5 * ds, s_end, ds)
+        p = wagner.generalised_pressure(s * math.cos(beta), v, 0.0, c, cdot)
+        for length in (width, window_h0 * h0):
+            n = int(round(length / ds))
+            if n > 1:
+                p = np.convolve(p, np.ones(n) / n, mode="same")
+        zeta = (s * math.sin(beta) - v * t) / (v * t)
+        profiles.append((zeta, p / (0.5 * accuracy_map.RHO * v * v)))
+    return mean_profile_peak(profiles)[0] / generalised_wagner_cp(beta_deg) - 1.0
+
+
 class RunError(Exception):
     """A run folder that cannot be summarised (missing or malformed input)."""
 
@@ -137,6 +162,7 @@ def summarise(run, window=None, window_h0=accuracy_map.PEAK_WINDOW_H0):
         h0 = float(case["fluid"]["h0_m"])
         c0 = float(case["fluid"]["c0_ms"]) if "c0_ms" in case["fluid"] else math.nan
         end = float(case["time"]["end_s"]) if "end_s" in case.get("time", {}) else math.nan
+        width = float(case.get("output", {}).get("profile_width_m", 0.004))
     except (KeyError, IndexError, TypeError, ValueError) as err:
         raise RunError(f"{run}/case.toml is not a wedge at constant velocity: {err}") from err
     if window is None:
@@ -169,6 +195,8 @@ def summarise(run, window=None, window_h0=accuracy_map.PEAK_WINDOW_H0):
             "source": source, "cp_ref": cp_ref, "eta_ref": eta_ref, "instants": instants,
             "mean_peaks": (float(cps.mean()), float(np.mean([p[1] for p in peaks]))),
             "scatter": float(cps.std() / cps.mean()), "mean_profile": mean_profile_peak(profiles),
+            "sensor_attenuation": sensor_attenuation(beta_deg, v, [t for t, _ in instants], h0,
+                                                     width, window_h0),
             "mach": 0.5 * math.pi * v / math.tan(beta) / c0,
             "jet_root_over_h0": 0.25 * v * window[1] * math.tan(beta) / h0}
 
@@ -191,13 +219,15 @@ def print_run(r):
                                                            r["eta_ref"])
           + f"; their scatter (std / mean) {r['scatter']:.1%}")
     print("peak of the mean profile: " + versus(*r["mean_profile"], r["cp_ref"], r["eta_ref"]))
+    print(f"of which the sensor's width and the running mean (on the generalised Wagner "
+          f"pressure): {r['sensor_attenuation']:+.1%}")
 
 
 STUDY_COLUMNS = ["deadrise_deg", "h0_m", "c0_ms", "window_start_s", "window_end_s", "mach",
                  "jet_root_over_h0", "peaks", "cp_ref", "eta_ref", "cp_mean_profile",
                  "cp_mean_profile_err", "eta_mean_profile", "eta_mean_profile_err",
                  "cp_mean_peaks", "cp_mean_peaks_err", "eta_mean_peaks", "eta_mean_peaks_err",
-                 "scatter"]
+                 "scatter", "sensor_attenuation"]
 
 
 def study_row(r):
@@ -210,7 +240,8 @@ def study_row(r):
     return [r["beta_deg"], r["h0"], r["c0"], r["window"][0], r["window"][1], r["mach"],
             r["jet_root_over_h0"], sum(len(f) for _, f in r["instants"]),
             r["cp_ref"] if ref else math.nan, r["eta_ref"] if ref else math.nan, cp_p, rel(cp_p),
-            eta_p, off(eta_p), cp_m, rel(cp_m), eta_m, off(eta_m), r["scatter"]]
+            eta_p, off(eta_p), cp_m, rel(cp_m), eta_m, off(eta_m), r["scatter"],
+            r["sensor_attenuation"]]
 
 
 def write_study(study, out_csv):

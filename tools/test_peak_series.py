@@ -68,7 +68,10 @@ def run_tool(folder):
         eta = float(line.split("at eta ")[1].split()[0])
         return cp, eta
 
-    return numbers(lines[-2]), numbers(lines[-1])
+    def line(prefix):
+        return next(x for x in lines if x.startswith(prefix))
+
+    return numbers(line("mean of the instants")), numbers(line("peak of the mean profile"))
 
 
 class PeakSeries(unittest.TestCase):
@@ -134,6 +137,21 @@ class PeakSeries(unittest.TestCase):
         self.assertIsNone(peak_series.derived_peak(45.0, table))  # beyond the table: no reference
         # at a tabulated angle the parabola passes through the table's own value
         self.assertAlmostEqual(peak_series.derived_peak(10.0, table)[0], table[10.0][0], places=9)
+
+    def test_the_sensor_attenuation_follows_the_sensor_width_over_the_jet_root(self):
+        att = peak_series.sensor_attenuation
+        # 0.5 %: a 0.05 mm sensor without running mean leaves only the grid's vertex fit
+        self.assertLess(abs(att(20.0, V, [0.006], H0, 5e-5, 0.0)), 0.005)
+        # a wider sensor averages more of the peak away
+        a1, a4, a8 = (att(20.0, V, [0.006], H0, w, 0.0) for w in (0.001, 0.004, 0.008))
+        self.assertGreater(a1, a4)
+        self.assertGreater(a4, a8)
+        # the peak is about δ = ¼·V·t·tan β wide: narrower at low deadrise, so lowered more
+        self.assertLess(att(10.0, V, [0.006], H0, 0.004, 0.0), att(30.0, V, [0.006], H0, 0.004, 0.0))
+        # self-similar: the same sensor width over V·t gives the same attenuation (0.2 %: the
+        # grid of 0.01 in z/(V t) samples the two peaks alike, the ds of the average differs)
+        self.assertAlmostEqual(att(20.0, V, [0.003], H0, 0.002, 0.0),
+                               att(20.0, V, [0.006], H0, 0.004, 0.0), delta=0.002)
 
 
 if __name__ == "__main__":
