@@ -118,28 +118,31 @@ def mean_profile_peak(profiles):
 
 
 def sensor_attenuation(beta_deg, v, times, h0, width, window_h0=accuracy_map.PEAK_WINDOW_H0):
-    """How much the measurement itself lowers a peak: the generalised Wagner pressure (tools/
+    """How much the measurement itself moves a peak: the generalised Wagner pressure (tools/
     wagner.py, independent of SPH) at the given instants, averaged along the hull over a sensor
     of `width` [m] and then over the running mean of window_h0·h0, through mean_profile_peak as
-    the runs are; returns that peak over the point peak, less one (e.g. -0.04). The generalised
-    Wagner peak is as narrow as the similarity solution's (both about δ wide), so this is the
-    share of a run's error that comes from its sensor's width, not from its flow."""
+    the runs are. Returns (that peak over the point peak less one, the shift of its height in
+    z/(V t)), e.g. (-0.04, -0.014). The generalised Wagner peak is as narrow as the similarity
+    solution's (both about δ wide) and as near the spray root, so this is the share of a run's
+    error that comes from its sensor's width, not from its flow."""
     beta = math.radians(beta_deg)
-    profiles = []
+    point, filtered = [], []
     for t in times:
         c = wagner.wetted_half_width(v * t, beta)
         cdot = wagner.wetted_half_width_rate(v, beta)
-        s_end = c / math.cos(beta)
         ds = min(width, window_h0 * h0 if window_h0 > 0.0 else width) / 40.0
-        s = np.arange(0.5 * ds, s_end, ds)
+        s = np.arange(0.5 * ds, c / math.cos(beta), ds)
         p = wagner.generalised_pressure(s * math.cos(beta), v, 0.0, c, cdot)
+        zeta = (s * math.sin(beta) - v * t) / (v * t)
+        scale = 0.5 * accuracy_map.RHO * v * v
+        point.append((zeta, p / scale))
         for length in (width, window_h0 * h0):
             n = int(round(length / ds))
             if n > 1:
                 p = np.convolve(p, np.ones(n) / n, mode="same")
-        zeta = (s * math.sin(beta) - v * t) / (v * t)
-        profiles.append((zeta, p / (0.5 * accuracy_map.RHO * v * v)))
-    return mean_profile_peak(profiles)[0] / generalised_wagner_cp(beta_deg) - 1.0
+        filtered.append((zeta, p / scale))
+    (cp_f, eta_f), (cp_p, eta_p) = mean_profile_peak(filtered), mean_profile_peak(point)
+    return cp_f / cp_p - 1.0, eta_f - eta_p
 
 
 class RunError(Exception):
@@ -219,15 +222,16 @@ def print_run(r):
                                                            r["eta_ref"])
           + f"; their scatter (std / mean) {r['scatter']:.1%}")
     print("peak of the mean profile: " + versus(*r["mean_profile"], r["cp_ref"], r["eta_ref"]))
+    cp_att, eta_att = r["sensor_attenuation"]
     print(f"of which the sensor's width and the running mean (on the generalised Wagner "
-          f"pressure): {r['sensor_attenuation']:+.1%}")
+          f"pressure): Cp {cp_att:+.1%}, eta {eta_att:+.3f}")
 
 
 STUDY_COLUMNS = ["deadrise_deg", "h0_m", "c0_ms", "window_start_s", "window_end_s", "mach",
                  "jet_root_over_h0", "peaks", "cp_ref", "eta_ref", "cp_mean_profile",
                  "cp_mean_profile_err", "eta_mean_profile", "eta_mean_profile_err",
                  "cp_mean_peaks", "cp_mean_peaks_err", "eta_mean_peaks", "eta_mean_peaks_err",
-                 "scatter", "sensor_attenuation"]
+                 "scatter", "cp_sensor_attenuation", "eta_sensor_shift"]
 
 
 def study_row(r):
@@ -241,7 +245,7 @@ def study_row(r):
             r["jet_root_over_h0"], sum(len(f) for _, f in r["instants"]),
             r["cp_ref"] if ref else math.nan, r["eta_ref"] if ref else math.nan, cp_p, rel(cp_p),
             eta_p, off(eta_p), cp_m, rel(cp_m), eta_m, off(eta_m), r["scatter"],
-            r["sensor_attenuation"]]
+            *r["sensor_attenuation"]]
 
 
 def write_study(study, out_csv):

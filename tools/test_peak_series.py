@@ -139,7 +139,9 @@ class PeakSeries(unittest.TestCase):
         self.assertAlmostEqual(peak_series.derived_peak(10.0, table)[0], table[10.0][0], places=9)
 
     def test_the_sensor_attenuation_follows_the_sensor_width_over_the_jet_root(self):
-        att = peak_series.sensor_attenuation
+        def att(*args):
+            return peak_series.sensor_attenuation(*args)[0]
+
         # 0.5 %: a 0.05 mm sensor without running mean leaves only the grid's vertex fit
         self.assertLess(abs(att(20.0, V, [0.006], H0, 5e-5, 0.0)), 0.005)
         # a wider sensor averages more of the peak away
@@ -152,6 +154,8 @@ class PeakSeries(unittest.TestCase):
         # grid of 0.01 in z/(V t) samples the two peaks alike, the ds of the average differs)
         self.assertAlmostEqual(att(20.0, V, [0.003], H0, 0.002, 0.0),
                                att(20.0, V, [0.006], H0, 0.004, 0.0), delta=0.002)
+        # the average leans the peak away from the spray root, where the pressure drops to zero
+        self.assertLess(peak_series.sensor_attenuation(30.0, V, [0.006], H0, 0.004)[1], 0.0)
 
 
 if __name__ == "__main__":
