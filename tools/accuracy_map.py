@@ -17,15 +17,21 @@ each run's run.json). Writes into --out:
                     pointwise force error of each estimate (force: pressure, ghost; r = V t/h0) and
                     to the Cp_max error (r = delta/h0), with the range of the runs
                     (apps/run/AccuracyMap.cpp holds the same coefficients; a unit test compares);
-                    with --peak-study CSV (tools/peak_series.py --study over
-                    cases/studies/peak_pressure.toml) the peak model is instead ln e = k0 +
-                    k_res ln(delta/h0) fitted to the error of the time-mean profile's peak of
-                    those runs, with their own range ("peak_range");
+                    with --peak-study CSV [CSV ...] (tools/peak_series.py --study over
+                    cases/studies/peak_pressure.toml and peak_pressure_refined.toml) the peak
+                    model is instead ln e = k0 + k_res ln(delta/h0) fitted to the error of the
+                    time-mean profile's peak of those runs, with their own range ("peak_range");
   convergence.png   pointwise force error against h0 per deadrise and c0, both estimates;
   model.png         the fitted model against the measured errors.
 
 and, with --doc, replaces the text between `<!-- map -->` and `<!-- /map -->` of that Markdown file
-by the map's table. Exit status 2 on a missing or malformed input.
+by the map's table.
+
+    python3 tools/accuracy_map.py --refit-peak --out docs/validation/deadrise --peak-study CSV [CSV ...]
+
+refits only the peak model of OUT/error_model.json and redraws OUT/model.png from the map's
+committed accuracy_map.csv, without the map's run folders. Exit status 2 on a missing or
+malformed input.
 """
 
 import argparse
@@ -213,17 +219,27 @@ def model_json(rows):
     return out
 
 
-def peak_study_model(path):
+def peak_study_rows(paths):
+    """The rows with a reference of one or more peak_study.csv files, in order."""
+    rows = []
+    for path in [paths] if isinstance(paths, (str, Path)) else paths:
+        with Path(path).open() as f:
+            rows += [r for r in csv.DictReader(f) if r.get("cp_mean_profile_err")]
+    return rows
+
+
+def peak_study_model(paths):
     """The peak model from peak_study.csv: ln e = k0 + k_res ln(delta/h0) over its runs (e the
     error of the time-mean profile's peak, 13 instants and two faces a run), and their range.
     One run's peak scatters by 10-20 % from one instant to the next, so the map's two-instant
     peak leaves a residual of a factor 6.5 in its four-coefficient fit; averaged over the
     instants the error follows the jet root's resolution alone. The study holds the contact line
     at Mach 0.02-0.09 (c0 = 640 m/s): too narrow a range to fit a Mach term, so there is none."""
-    with Path(path).open() as f:
-        rows = [r for r in csv.DictReader(f) if r.get("cp_mean_profile_err")]
+    paths = [paths] if isinstance(paths, (str, Path)) else list(paths)
+    rows = peak_study_rows(paths)
+    names = " + ".join(Path(p).name for p in paths)
     if len(rows) < 3:
-        fail(f"{path}: fewer than three runs with a reference")
+        fail(f"{names}: fewer than three runs with a reference")
     r = np.array([float(x["jet_root_over_h0"]) for x in rows])
     err = np.abs([float(x["cp_mean_profile_err"]) for x in rows])
     mach = np.array([float(x["mach"]) for x in rows])
@@ -232,7 +248,7 @@ def peak_study_model(path):
     res = design @ coef - np.log(err)
     model = {"resolution": "jet_root_over_h0", "k0": float(coef[0]), "k_mach": 0.0,
              "k_res": float(coef[1]), "k_cross": 0.0, "rms_log": float(np.sqrt(np.mean(res**2))),
-             "runs": len(rows), "source": f"{Path(path).name}: the time-mean profile's peak"}
+             "runs": len(rows), "source": f"{names}: the time-mean profile's peak"}
     rng = {"mach": [float(mach.min()), float(mach.max())],
            "jet_root_over_h0": [float(r.min()), float(r.max())]}
     return model, rng
@@ -380,28 +396,47 @@ def replace_section(doc, text):
     doc.write_text(head + MARK_BEGIN + "\n" + text + MARK_END + tail)
 
 
+def read_map_csv(path):
+    """The rows of an accuracy_map.csv written by write_csv (numbers as floats)."""
+    if not path.is_file():
+        fail(f"{path}: no accuracy_map.csv")
+    with path.open() as f:
+        return [{k: (v if k not in FIELDS else float(v)) for k, v in r.items()}
+                for r in csv.DictReader(f)]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("study", type=Path)
+    ap.add_argument("study", type=Path, nargs="?")
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--doc", type=Path)
-    ap.add_argument("--peak-study", type=Path,
-                    help="peak_study.csv: fit the peak model to it instead of the map's peaks")
+    ap.add_argument("--peak-study", type=Path, nargs="+",
+                    help="peak_study.csv files: fit the peak model to them instead of the map's "
+                         "peaks")
+    ap.add_argument("--refit-peak", action="store_true",
+                    help="without STUDY_DIR: refit only the peak model of OUT/error_model.json "
+                         "to --peak-study, and redraw OUT/model.png from OUT/accuracy_map.csv")
     args = ap.parse_args()
-    rows = map_rows(args.study)
-    model = model_json(rows)
+    if (args.study is None) != args.refit_peak or (args.refit_peak and not args.peak_study):
+        fail("give STUDY_DIR, or --refit-peak with --peak-study")
+    if args.refit_peak:
+        rows = read_map_csv(args.out / "accuracy_map.csv")
+        model = json.loads((args.out / "error_model.json").read_text())
+    else:
+        rows = map_rows(args.study)
+        model = model_json(rows)
     peak_points = None
     if args.peak_study:
         model["peak"], model["peak_range"] = peak_study_model(args.peak_study)
-        with args.peak_study.open() as f:
-            peak_points = [(float(x["mach"]), float(x["jet_root_over_h0"]),
-                            abs(float(x["cp_mean_profile_err"])))
-                           for x in csv.DictReader(f) if x.get("cp_mean_profile_err")]
+        peak_points = [(float(x["mach"]), float(x["jet_root_over_h0"]),
+                        abs(float(x["cp_mean_profile_err"])))
+                       for x in peak_study_rows(args.peak_study)]
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "study.csv").write_text((args.study / "study.csv").read_text())
-    write_csv(rows, args.out / "accuracy_map.csv")
+    if not args.refit_peak:
+        (args.out / "study.csv").write_text((args.study / "study.csv").read_text())
+        write_csv(rows, args.out / "accuracy_map.csv")
+        plot_convergence(rows, args.out / "convergence.png")
     (args.out / "error_model.json").write_text(json.dumps(model, indent=2) + "\n")
-    plot_convergence(rows, args.out / "convergence.png")
     plot_model(rows, model, args.out / "model.png", peak_points)
     if args.doc:
         replace_section(args.doc, markdown(rows, model))

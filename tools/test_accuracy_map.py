@@ -53,6 +53,24 @@ class MapRows(unittest.TestCase):
         self.assertEqual(rng["jet_root_over_h0"], [0.6, 3.5])
         self.assertAlmostEqual(rng["mach"][1], 0.06)
 
+    def test_peak_study_model_fits_the_rows_of_several_files_as_one(self):
+        r = np.array([0.6, 0.9, 1.3, 2.0, 3.5, 7.0])
+        err = 0.3 * r**-0.8 * np.exp(0.1 * np.sin(7.0 * r))  # scattered: the fit is not exact
+        with tempfile.TemporaryDirectory() as d:
+            paths = []
+            for name, part in (("a.csv", slice(0, 4)), ("b.csv", slice(4, 6))):
+                paths.append(Path(d) / name)
+                lines = ["mach,jet_root_over_h0,cp_mean_profile_err"]
+                lines += [f"0.04,{x},{e}" for x, e in zip(r[part], err[part])]
+                paths[-1].write_text("\n".join(lines) + "\n")
+            whole = Path(d) / "whole.csv"
+            whole.write_text(paths[0].read_text() + "".join(paths[1].read_text().splitlines(True)[1:]))
+            split, rng = accuracy_map.peak_study_model(paths)
+            joined, _ = accuracy_map.peak_study_model(whole)
+        for key in ("k0", "k_res", "rms_log", "runs"):
+            self.assertAlmostEqual(split[key], joined[key], places=12)
+        self.assertEqual(rng["jet_root_over_h0"], [0.6, 7.0])
+
     def test_scales_of_a_constructed_row(self):
         beta, v, t, h0 = math.radians(20.0), 6.15, 0.006, 0.004
         z_peak = (0.5087 - 1.0 + 1.0) * v * t  # eta_max V t above the still-water level
