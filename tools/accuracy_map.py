@@ -400,9 +400,10 @@ def read_map_csv(path):
     """The rows of an accuracy_map.csv written by write_csv (numbers as floats)."""
     if not path.is_file():
         fail(f"{path}: no accuracy_map.csv")
+    counts = ("particles", "steps")  # integers in map_rows
     with path.open() as f:
-        return [{k: (v if k not in FIELDS else float(v)) for k, v in r.items()}
-                for r in csv.DictReader(f)]
+        return [{k: (int(float(v)) if k in counts else float(v)) if k in FIELDS else v
+                 for k, v in r.items()} for r in csv.DictReader(f)]
 
 
 def main():
