@@ -123,8 +123,9 @@ def sensor_attenuation(beta_deg, v, times, h0, width, window_h0=accuracy_map.PEA
     of `width` [m] and then over the running mean of window_h0·h0, through mean_profile_peak as
     the runs are. Returns (that peak over the point peak less one, the shift of its height in
     z/(V t)), e.g. (-0.04, -0.014). The generalised Wagner peak is as narrow as the similarity
-    solution's (both about δ wide) and as near the spray root, so this is the share of a run's
-    error that comes from its sensor's width, not from its flow."""
+    solution's (both about δ wide) and as near the spray root, so this bounds the share of a
+    run's error that comes from its sensor's width rather than its flow: a run's profile, already
+    smoothed over its kernel, loses less to the same average."""
     beta = math.radians(beta_deg)
     point, filtered = [], []
     for t in times:
@@ -223,8 +224,8 @@ def print_run(r):
           + f"; their scatter (std / mean) {r['scatter']:.1%}")
     print("peak of the mean profile: " + versus(*r["mean_profile"], r["cp_ref"], r["eta_ref"]))
     cp_att, eta_att = r["sensor_attenuation"]
-    print(f"of which the sensor's width and the running mean (on the generalised Wagner "
-          f"pressure): Cp {cp_att:+.1%}, eta {eta_att:+.3f}")
+    print(f"of which the sensor's width and the running mean (at most; on the generalised "
+          f"Wagner pressure): Cp {cp_att:+.1%}, eta {eta_att:+.3f}")
 
 
 STUDY_COLUMNS = ["deadrise_deg", "h0_m", "c0_ms", "window_start_s", "window_end_s", "mach",
