@@ -17,6 +17,7 @@
 #include "apps/io/Version.hpp"
 #include "apps/run/CostEstimate.hpp"
 #include "apps/run/EchoAdvice.hpp"
+#include "apps/run/RefinedCount.hpp"
 #include "apps/run/RefinementAdvice.hpp"
 #include "apps/run/ResolutionAdvisor.hpp"
 #include "apps/run/RunFolder.hpp"
@@ -217,11 +218,14 @@ void printAdvice(const slamsph::app::CaseConfig& cfg, const slamsph::app::CostEs
 int check(const CommandLine& cl) {
   const auto cfg = slamsph::app::loadCase(cl.case_path, cl.overrides);
   std::fputs(slamsph::app::resolvedCaseToml(cfg).c_str(), stdout);
-  printAdvice(cfg, printCost(cl, cfg));
+  const slamsph::app::CostEstimate cost = printCost(cl, cfg);
+  printAdvice(cfg, cost);
   slamsph::app::Simulation sim(cfg);
   const double dt = sim.firstTimeStep();
   std::printf("\n# check: %zu fluid particles, %zu ghosts\n", sim.fluid().particles().fluidCount(),
               sim.fluid().particles().ghostCount());
+  if (const auto refined = slamsph::app::refinedCount(cfg, sim.fluid()))
+    std::fputs(slamsph::app::describeRefinedCount(*refined, cost).c_str(), stdout);
   std::printf("# check: first time step %.6g s (the fluid at rest)\n", dt);
   if (sim.skippedTime() > 0.0) {
     std::printf("# check: ballistic start skips the first %.6g s (free fall to the water)\n",

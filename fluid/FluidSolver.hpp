@@ -135,6 +135,8 @@ class FluidSolver {
   const FluidCounters& counters() const { return counters_; }
   /// Parameters.
   const FluidParams& params() const { return prm_; }
+  /// The target-h field of the refinement zones; null without zones.
+  const RefinementField* refinementField() const { return refinement_ ? &*refinement_ : nullptr; }
   /// Shepard sum Σ (m_j/ρ_j) W_ij over fluid and ghosts, for each fluid row (diagnostic).
   std::vector<double> shepardSums();
   /// Moves hull k for the next evaluation (pose and rigid velocity of the current stage).

@@ -294,4 +294,45 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
   return st;
 }
 
+namespace {
+
+double splitRows(double hn, double x, double y, const std::function<double(double, double)>& target,
+                 const RefinementParams& prm, int depth);
+
+/// Rows that a row of natural h `hn` at (x, y) becomes in one pass towards the target `t` of
+/// the row it came from (a pass splits the children on by their parent's target), each then
+/// read again at its own place as the next pass does.
+double cascadeRows(double hn, double x, double y, double t,
+                   const std::function<double(double, double)>& target, const RefinementParams& prm,
+                   int depth) {
+  if (!(hn > prm.split_above * t)) return splitRows(hn, x, y, target, prm, depth - 1);
+  const double q = 0.25 * hn / prm.h_over_dx;
+  double n = 0.0;
+  for (const double sx : {-1.0, 1.0}) {
+    for (const double sy : {-1.0, 1.0})
+      n += cascadeRows(0.5 * hn, x + sx * q, y + sy * q, t, target, prm, depth);
+  }
+  return n;
+}
+
+/// Rows that one row of natural h `hn` at (x, y) becomes by rowsOnceSplit's rule; `depth`
+/// bounds the passes (a target of zero or below would split without end).
+double splitRows(double hn, double x, double y, const std::function<double(double, double)>& target,
+                 const RefinementParams& prm, int depth) {
+  const double t = target(x, y);
+  if (depth <= 0 || !(hn > prm.split_above * t)) return 1.0;
+  return cascadeRows(hn, x, y, t, target, prm, depth);
+}
+
+}  // namespace
+
+double rowsOnceSplit(const ParticleSet& ps, const std::function<double(double, double)>& target,
+                     const RefinementParams& params) {
+  constexpr int kMaxLevels = 12;  // passes: far beyond any zone's h over a lattice's
+  double n = 0.0;
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i)
+    n += splitRows(naturalH(ps.m[i], params), ps.x[i], ps.y[i], target, params, kMaxLevels);
+  return n;
+}
+
 }  // namespace slamsph::fluid

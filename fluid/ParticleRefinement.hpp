@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -100,5 +101,15 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
                                 std::span<const char> may_merge, const WallSet& walls,
                                 const RefinementParams& params,
                                 std::span<const FieldSlopes> slopes = {});
+
+/// How many fluid rows `ps` would hold once passes of refineParticles towards `target`(x, y)
+/// [m], read at each row's place before every pass, had split all they split: in a pass a row
+/// whose natural h exceeds split_above × its target becomes four at (±Δx/4, ±Δx/4), and these
+/// split on while above that same target; the next pass reads the target at the children.
+/// Merges are not counted: a row whose target is coarser counts as one, so the figure is an
+/// upper bound where the zones leave fluid behind.
+/// For the particle count a refined run will reach (slamsph check places the zones at the end).
+double rowsOnceSplit(const ParticleSet& ps, const std::function<double(double, double)>& target,
+                     const RefinementParams& params);
 
 }  // namespace slamsph::fluid

@@ -19,6 +19,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 #include <vector>
@@ -138,6 +139,12 @@ TEST(UserMistakes, CheckPrintsTheEstimatesOfEveryCase) {
     for (const char* line : {"fluid particles, peak memory about", "# estimate: about ",
                              "# estimate: wall time about "})
       EXPECT_TRUE(contains(r.output, line)) << c << " lacks '" << line << "'\n" << r.output;
+    // a refined case also says what its zones will fill in by the end
+    std::ifstream in(c);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(contains(r.output, "# check: refinement: about "), contains(text, "\n[[refinement]]"))
+        << c << "\n"
+        << r.output;
   }
 }
 

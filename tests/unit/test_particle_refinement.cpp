@@ -343,3 +343,29 @@ TEST(WallSet, MoveClearPutsAPointAtTheClearanceOfWallsAndHulls) {
   EXPECT_EQ(x, 0.1);
   EXPECT_EQ(y, -0.5);
 }
+
+TEST(ParticleRefinement, RowsOnceSplitCountsWhatRepeatedPassesLeave) {
+  // Brute force: passes with the target re-read at every row's place, repeated until none
+  // splits, against the count of the recursion; a graded target (h/8 at the centre, rising at
+  // the slope of the graded layout) makes rows split by 0 to 3 levels.
+  ParticleSet ps = block(12, 0.0, 0.0, kH, 3);
+  const double c = 6.0 * kDx;
+  const auto target = [c](double x, double y) {
+    return std::min(kH, kH / 8.0 + 0.037 * std::max(0.0, std::hypot(x - c, y - c) - 0.02));
+  };
+  const RefinementParams prm;
+  const double predicted = rowsOnceSplit(ps, target, prm);
+  for (int pass = 0; pass < 10; ++pass) {
+    const std::size_t n = ps.fluidCount();
+    std::vector<double> t(n);
+    for (std::size_t i = 0; i < n; ++i)
+      t[i] = target(ps.x[i], ps.y[i]);
+    if (refineParticles(ps, t, std::vector<char>(n, 0), WallSet{}, prm).splits == 0) break;
+  }
+  EXPECT_EQ(predicted, static_cast<double>(ps.fluidCount()));  // the same rule, exactly
+  EXPECT_GT(predicted, 4.0 * 144.0);                           // and the target did split most rows
+  // Where the target is the rows' own h or coarser, each row counts as one.
+  EXPECT_EQ(rowsOnceSplit(
+                block(5, 0.0, 0.0, kH, 4), [](double, double) { return kH; }, prm),
+            25.0);
+}
