@@ -11,7 +11,7 @@ namespace slamsph::app {
 
 std::optional<RefinedCount> refinedCount(const CaseConfig& cfg, const fluid::FluidSolver& fluid) {
   const fluid::RefinementField* field = fluid.refinementField();
-  if (cfg.refinement.empty() || field == nullptr) return std::nullopt;
+  if (field == nullptr) return std::nullopt;  // no [[refinement]] zones
   const double t_end = cfg.time.end_s;
   fluid::WallSet walls = fluid.walls();
   const std::size_t hulls = std::min(walls.hullCount(), cfg.bodies.size());
