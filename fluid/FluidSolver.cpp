@@ -253,7 +253,8 @@ bool FluidSolver::refine(double t, long step) {
   const RefinementInputs in =
       refinementInputs(ps_, nl_, target, prm_.refinement, prm_.refinement_surface_sum);
   const RefinementStats st =
-      refineParticles(ps_, target, in.may_merge, walls_, prm_.refinement, in.slopes);
+      refineParticles(ps_, target, in.may_merge, walls_, prm_.refinement, in.slopes,
+                      [&](double x, double y) { return refinement_->targetH(x, y, t, walls_); });
   counters_.splits += st.splits;
   counters_.merges += st.merges;
   if (st.splits == 0 && st.merges == 0 && st.resized == 0) return false;

@@ -19,6 +19,7 @@ struct Row {
   std::int64_t id;
   double target;       // target h at the row's place before the pass [m]
   FieldSlopes slopes;  // for the children of a split (zero: they copy the row)
+  bool child = false;  // made by a split in this pass
 };
 
 Row rowOf(const ParticleSet& ps, std::size_t i, double target, std::span<const FieldSlopes> s) {
@@ -72,6 +73,7 @@ std::size_t splitInto(const Row& r, const WallSet& walls, const RefinementParams
     reconstruct(child, ox[c], oy[c]);
     child.m = 0.25 * r.m;  // exact in binary: four children sum to the parent's mass
     child.id = c == 0 ? r.id : next_id++;
+    child.child = true;
     splits += splitInto(child, walls, prm, next_id, out);
   }
   return splits;
@@ -247,7 +249,8 @@ RefinementInputs refinementInputs(const ParticleSet& ps, const NeighbourList& nl
 
 RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_h,
                                 std::span<const char> may_merge, const WallSet& walls,
-                                const RefinementParams& prm, std::span<const FieldSlopes> slopes) {
+                                const RefinementParams& prm, std::span<const FieldSlopes> slopes,
+                                const TargetAt& child_target) {
   const std::size_t n = ps.fluidCount();
   if (target_h.size() < n || may_merge.size() < n || (!slopes.empty() && slopes.size() < n)) {
     throw std::invalid_argument(
@@ -278,7 +281,8 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
   }
   for (Row& r : out) {
     const double hn = naturalH(r.m, prm);
-    const double h = std::clamp(r.target, hn, prm.stretch * hn);
+    const double t = r.child && child_target ? child_target(r.x, r.y) : r.target;
+    const double h = std::clamp(t, hn, prm.stretch * hn);
     st.resized += h != r.h ? 1 : 0;
     r.h = h;
   }

@@ -62,6 +62,9 @@ RefinementInputs refinementInputs(const ParticleSet& ps, const NeighbourList& nl
                                   std::span<const double> target_h, const RefinementParams& params,
                                   double surface_sum);
 
+/// The target h at a point (x, y) [m] (RefinementField::targetH at the pass's time).
+using TargetAt = std::function<double(double, double)>;
+
 /// What one pass did.
 struct RefinementStats {
   std::size_t splits = 0;   ///< particles split, each into four
@@ -92,7 +95,9 @@ struct RefinementStats {
 ///   pair's spin about its centre, m_a·m_b/(m_a + m_b)·r_ab × v_ab, is lost: angular
 ///   momentum is not kept by a merge.
 /// - **Smoothing length**: every row then takes h = clamp(target, h_n, stretch·h_n), with the
-///   target at its parent's place for a child and the pair's mean for a merged particle.
+///   target at its own place for a child when `child_target` is given (else at its parent's:
+///   a cascade from a coarse lattice spreads one parent's target over a cell of its width) and
+///   the pair's mean for a merged particle.
 ///
 /// New rows take identifiers above every present one; a child keeps its parent's, a merged
 /// particle the smaller of its pair's. The pass is sequential in row order, so it does not
@@ -100,7 +105,8 @@ struct RefinementStats {
 RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_h,
                                 std::span<const char> may_merge, const WallSet& walls,
                                 const RefinementParams& params,
-                                std::span<const FieldSlopes> slopes = {});
+                                std::span<const FieldSlopes> slopes = {},
+                                const TargetAt& child_target = {});
 
 /// How many fluid rows `ps` would hold once passes of refineParticles towards `target`(x, y)
 /// [m], read at each row's place before every pass, had split all they split: in a pass a row

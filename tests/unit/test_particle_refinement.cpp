@@ -293,6 +293,31 @@ TEST(ParticleRefinement, SmoothingLengthFollowsTheTargetWithinItsBounds) {
   EXPECT_GT(st.resized, 0u);
 }
 
+TEST(ParticleRefinement, ChildTakesTheTargetAtItsOwnPlace) {
+  // One particle of 4·h split towards a zone edge at y = 0 (target h below it, 1.2·h above):
+  // at the parent's place (y = 0) the target is h, so it splits down to h; a child then takes
+  // the target where it lies, not its parent's. Without the target field a child keeps its
+  // parent's target (h), so all sixteen take h.
+  const double h = kH;
+  auto edge = [h](double /*x*/, double y) { return y < 0.0 ? h : 1.2 * h; };
+  ParticleSet ps;
+  const double dx4 = 4.0 * h / 1.23;
+  ps.addFluid(0.0, 0.0, 0.0, 0.0, 1000.0, 4.0 * h, 1000.0 * dx4 * dx4, 0);
+  ParticleSet copy = ps;
+  const std::vector<double> target{h};
+  const std::vector<char> no{0};
+  const RefinementParams prm;
+  refineParticles(ps, target, no, WallSet{}, prm, {}, edge);
+  refineParticles(copy, target, no, WallSet{}, prm);
+  ASSERT_EQ(ps.fluidCount(), 16u);
+  ASSERT_EQ(copy.fluidCount(), 16u);
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+    const double expected = ps.y[i] < 0.0 ? h : prm.stretch * h;  // clamped to [h, 1.1·h]
+    EXPECT_NEAR(ps.h[i], expected, 1e-15) << i;
+    EXPECT_NEAR(copy.h[i], h, 1e-15) << i;
+  }
+}
+
 TEST(ParticleRefinement, MergedParticleDoesNotLandOnAnother) {
   // Two candidates 1.2 Δx apart with a third particle (a free-surface one, not a candidate)
   // half-way between them: their merged centre would sit on it, so they stay as they are.
