@@ -296,8 +296,8 @@ TEST(ParticleRefinement, SmoothingLengthFollowsTheTargetWithinItsBounds) {
 TEST(ParticleRefinement, ChildTakesTheTargetAtItsOwnPlace) {
   // One particle of 4·h split towards a zone edge at y = 0 (target h below it, 1.2·h above):
   // at the parent's place (y = 0) the target is h, so it splits down to h; a child then takes
-  // the target where it lies, not its parent's. Without the target field a child keeps its
-  // parent's target (h), so all sixteen take h.
+  // the target where it lies, not its parent's. Without `child_target` a child keeps its
+  // parent's target (h), so all sixteen take h. Tolerance: the round-off of h_n = 1.23·√(m/ρ0).
   const double h = kH;
   auto edge = [h](double /*x*/, double y) { return y < 0.0 ? h : 1.2 * h; };
   ParticleSet ps;
