@@ -300,15 +300,14 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
 
 namespace {
 
-double splitRows(double hn, double x, double y, const std::function<double(double, double)>& target,
-                 const RefinementParams& prm, int depth);
+double splitRows(double hn, double x, double y, const TargetAt& target, const RefinementParams& prm,
+                 int depth);
 
 /// Rows that a row of natural h `hn` at (x, y) becomes in one pass towards the target `t` of
 /// the row it came from (a pass splits the children on by their parent's target), each then
 /// read again at its own place as the next pass does.
-double cascadeRows(double hn, double x, double y, double t,
-                   const std::function<double(double, double)>& target, const RefinementParams& prm,
-                   int depth) {
+double cascadeRows(double hn, double x, double y, double t, const TargetAt& target,
+                   const RefinementParams& prm, int depth) {
   if (!(hn > prm.split_above * t)) return splitRows(hn, x, y, target, prm, depth - 1);
   const double q = 0.25 * hn / prm.h_over_dx;
   double n = 0.0;
@@ -321,8 +320,8 @@ double cascadeRows(double hn, double x, double y, double t,
 
 /// Rows that one row of natural h `hn` at (x, y) becomes by rowsOnceSplit's rule; `depth`
 /// bounds the passes (a target of zero or below would split without end).
-double splitRows(double hn, double x, double y, const std::function<double(double, double)>& target,
-                 const RefinementParams& prm, int depth) {
+double splitRows(double hn, double x, double y, const TargetAt& target, const RefinementParams& prm,
+                 int depth) {
   const double t = target(x, y);
   if (depth <= 0 || !(hn > prm.split_above * t)) return 1.0;
   return cascadeRows(hn, x, y, t, target, prm, depth);
@@ -330,7 +329,7 @@ double splitRows(double hn, double x, double y, const std::function<double(doubl
 
 }  // namespace
 
-double rowsOnceSplit(const ParticleSet& ps, const std::function<double(double, double)>& target,
+double rowsOnceSplit(const ParticleSet& ps, const TargetAt& target,
                      const RefinementParams& params) {
   constexpr int kMaxLevels = 12;  // passes: far beyond any zone's h over a lattice's
   double n = 0.0;

@@ -115,7 +115,6 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
 /// Merges are not counted: a row whose target is coarser counts as one, so the figure is an
 /// upper bound where the zones leave fluid behind.
 /// For the particle count a refined run will reach (slamsph check places the zones at the end).
-double rowsOnceSplit(const ParticleSet& ps, const std::function<double(double, double)>& target,
-                     const RefinementParams& params);
+double rowsOnceSplit(const ParticleSet& ps, const TargetAt& target, const RefinementParams& params);
 
 }  // namespace slamsph::fluid
