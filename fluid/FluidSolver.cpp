@@ -84,10 +84,14 @@ void FluidSolver::rebuild(bool allow_reorder) {
   for (std::size_t g = 0; g < ghosts_.ghosts().size(); ++g) {
     skins[ps_.fluidCount() + g] = skins[ghosts_.ghosts()[g].source];
   }
-  nl_.build(ps_, std::move(skins));
+  if (prm_.level_buffers) {
+    rebuildWithinLevels(std::move(skins));
+  } else {
+    nl_.build(ps_, std::move(skins));
+  }
   ++counters_.list_builds;
-  ghost_hull_.resize(ghosts_.ghosts().size());
-  for (std::size_t g = 0; g < ghost_hull_.size(); ++g) {
+  ghost_hull_.assign(ps_.size() - ps_.fluidCount(), -1);  // buffer rows belong to no wall
+  for (std::size_t g = 0; g < ghosts_.ghosts().size(); ++g) {
     ghost_hull_[g] = walls_.hullOf(static_cast<std::size_t>(ghosts_.ghosts()[g].first));
   }
   hull_pose_built_.clear();
@@ -96,6 +100,21 @@ void FluidSolver::rebuild(bool allow_reorder) {
   }
   selectNearWalls();
   force_rebuild_ = false;
+}
+
+void FluidSolver::rebuildWithinLevels(std::vector<double> skins) {
+  nl_.build(ps_, skins);  // every pair: which rows meet another level
+  buffers_.select(ps_, nl_, ghosts_.ghosts(), prm_.level_buffer);
+  const std::size_t n_ghosts = ghosts_.ghosts().size();
+  ps_.resizeGhosts(n_ghosts + buffers_.size());
+  refreshBuffers();
+  buffers_.appendSkins(skins);
+  nl_.build(ps_, std::move(skins), &buffers_.classes(), ps_.fluidCount() + n_ghosts);
+}
+
+void FluidSolver::refreshBuffers() {
+  if (!prm_.level_buffers) return;
+  buffers_.refresh(ps_, ps_.fluidCount() + ghosts_.ghosts().size(), hydro_, eos_);
 }
 
 void FluidSolver::setHullMotion(int k, const HullMotion& motion) {
@@ -224,6 +243,7 @@ void FluidSolver::prepare(bool step_start) {
     // The image shares change only at the start of a step: every stage of a step sees the same
     // images, as the right-hand side of one Runge-Kutta step must.
     ghosts_.refresh(ps_, walls_, ghost_opt_, step_start);
+    refreshBuffers();
     if (!nl_.needsRebuild(ps_, dt_ahead) && !hullsMovedTooFar(dt_ahead)) return;
     if (!step_start) ++counters_.builds_inside_step;
   }
@@ -329,7 +349,7 @@ void FluidSolver::evaluateRates(double /*t*/) {
 double FluidSolver::dynamicPressure(std::size_t k, const std::vector<GhostRef>& ghost_refs) const {
   if (!hydro_.on()) return ps_.p[k];
   const std::size_t n = ps_.fluidCount();
-  if (k < n) return ps_.p[k] - hydro_.pressure(ps_.y[k]);
+  if (k < n || k >= n + ghost_refs.size()) return ps_.p[k] - hydro_.pressure(ps_.y[k]);
   // A ghost mirrors its source's dynamic pressure, whichever rule set its total pressure.
   const std::size_t s = ghost_refs[k - n].source;
   return ps_.p[s] - hydro_.pressure(ps_.y[s]);
@@ -514,6 +534,7 @@ void FluidSolver::restore(const FluidRestart& r) {
     for (std::size_t k = 0; k < now.size(); ++k)
       walls_.setHullMotion(static_cast<int>(k), now[k]);
     ghosts_.refresh(ps_, walls_, ghost_opt_);
+    refreshBuffers();
   } else {
     force_rebuild_ = true;
   }

@@ -12,6 +12,7 @@
 #include "fluid/FluidRestart.hpp"
 #include "fluid/GhostBuilder.hpp"
 #include "fluid/HydrostaticReference.hpp"
+#include "fluid/LevelBuffers.hpp"
 #include "fluid/NeighbourList.hpp"
 #include "fluid/ParticleRefinement.hpp"
 #include "fluid/ParticleSet.hpp"
@@ -78,7 +79,12 @@ struct FluidParams {
   int refinement_every = 10;        ///< steps between two split/merge passes
   /// Rows whose kernel sum Σ m_j/ρ_j W_ij is below this (a free surface) do not merge [-].
   double refinement_surface_sum = 0.95;
-  RefinementParams refinement;             ///< split and merge thresholds
+  RefinementParams refinement;  ///< split and merge thresholds
+  /// Keep every pair of the equations within one level of resolution, completing each level
+  /// across a front by buffer rows (LevelBuffers, after Chiron et al. 2018); off: pairs of
+  /// rows of any two levels, the conservative form (26).
+  bool level_buffers = false;
+  LevelBufferParams level_buffer;          ///< the finest level, with level_buffers
   DomainBox domain{-1e9, 1e9, -1e9, 1e9};  ///< particles leaving it are removed
 };
 
@@ -167,6 +173,11 @@ class FluidSolver {
   /// start of a step (the ghost shares are updated, rows may be reordered), false at a stage.
   void prepare(bool step_start);
   void rebuild(bool allow_reorder);
+  /// With level buffers: chooses the buffer rows from the list just built over every pair and
+  /// rebuilds the list within levels.
+  void rebuildWithinLevels(std::vector<double> skins);
+  /// Refreshes the buffer rows from the fluid (with level buffers).
+  void refreshBuffers();
   void removeEscaped();
   void shiftParticles();
   bool refine(double t, long step);
@@ -183,6 +194,7 @@ class FluidSolver {
   ParticleSet ps_;
   WallSet walls_;
   GhostBuilder ghosts_;
+  LevelBuffers buffers_;  // used with prm_.level_buffers
   NeighbourList nl_;
   std::vector<double> drho_, ax_, ay_;
   std::vector<double> shift_x_, shift_y_;  ///< shifts of the last pass

@@ -12,12 +12,21 @@ namespace {
 /// Cell size of a level's grid over the reach 2·h_max + skin: half-size cells cut the scanned
 /// candidates from ≈ 9 to ≈ 6.25 reach² per row.
 constexpr double kCellOverReach = 0.5;
+
+/// Whether rows of classes a and b pair: within one class, or, unless `exact`, one apart.
+inline bool classesPair(int a, int b, bool exact) {
+  const int d = a - b;
+  return exact ? d == 0 : (d >= -1 && d <= 1);
+}
 }  // namespace
 
 std::size_t NeighbourList::appendNeighbours(const ParticleSet& ps, std::uint32_t i,
                                             std::vector<std::uint32_t>& buf,
                                             std::size_t used) const {
   const double xi = ps.x[i], yi = ps.y[i], hi = ps.h[i], si = 0.5 * s_built_[i];
+  const int* cls = pair_class_ != nullptr ? pair_class_->data() : nullptr;
+  const int ci = cls != nullptr ? cls[i] : 0;
+  const std::size_t exact = exact_from_;
   for (const Level& lv : levels_) {
     if (lv.grid.empty()) continue;
     const double reach = 2.0 * std::max(hi, lv.h_max) + si + 0.5 * lv.s_max;
@@ -43,7 +52,9 @@ std::size_t NeighbourList::appendNeighbours(const ParticleSet& ps, std::uint32_t
         const double cut = 2.0 * std::max(hi, hs[s]) + si + 0.5 * ss[s];
         // Branch-free append: every candidate is written, only an accepted one is kept.
         out[used] = sorted[s];
-        used += static_cast<std::size_t>((dx * dx + dy * dy < cut * cut) & (sorted[s] != i));
+        used += static_cast<std::size_t>(
+            (dx * dx + dy * dy < cut * cut) & (sorted[s] != i) &
+            (cls == nullptr || classesPair(ci, cls[sorted[s]], sorted[s] >= exact)));
       }
     }
   }
@@ -55,6 +66,13 @@ void NeighbourList::build(const ParticleSet& ps, double skin) {
 }
 
 void NeighbourList::build(const ParticleSet& ps, std::vector<double> skins) {
+  build(ps, std::move(skins), nullptr, 0);
+}
+
+void NeighbourList::build(const ParticleSet& ps, std::vector<double> skins,
+                          const std::vector<int>* pair_class, std::size_t exact_from) {
+  pair_class_ = pair_class;
+  exact_from_ = exact_from;
   s_built_ = std::move(skins);
   skin_ = 0.0;
   for (const double s : s_built_)

@@ -27,6 +27,12 @@ class NeighbourList {
   void build(const ParticleSet& ps, double skin);
   /// As above with a skin per row (`skins.size() == ps.size()`) [m].
   void build(const ParticleSet& ps, std::vector<double> skins);
+  /// As above, keeping a pair only when the classes of its rows (`pair_class`, one per row of
+  /// ps; LevelBuffers' mass classes) differ by one at most, or, where the neighbour's row is
+  /// `exact_from` or above (buffer rows), are equal; null keeps every pair. The pointer must
+  /// stay valid until the next build.
+  void build(const ParticleSet& ps, std::vector<double> skins, const std::vector<int>* pair_class,
+             std::size_t exact_from);
   /// Hands the skins of the last build over (for their storage); the list must then be rebuilt
   /// before it is used again.
   std::vector<double> releaseSkins() { return std::move(s_built_); }
@@ -74,6 +80,8 @@ class NeighbourList {
   std::vector<std::vector<std::uint32_t>> parts_;  // rows of the blocks after the first
   std::vector<std::size_t> parts_used_;            // entries used in each part
   std::vector<int> level_of_;                      // h level of each row (scratch)
+  const std::vector<int>* pair_class_ = nullptr;   // pairs kept only within a class, if set
+  std::size_t exact_from_ = 0;                     // rows from here pair within their class only
   double skin_ = 0.0;
   long builds_ = 0;
 };

@@ -45,7 +45,7 @@ bool clearOfWalls(const WallSet& walls, double x, double y, double margin) {
 /// Splits `r` into four until each child is within split_above of `target`, appending to out.
 /// Returns the number of splits made.
 std::size_t splitInto(const Row& r, const WallSet& walls, const RefinementParams& prm,
-                      std::int64_t& next_id, std::vector<Row>& out) {
+                      std::int64_t& family, std::vector<Row>& out) {
   const double hn = naturalH(r.m, prm);
   if (!(hn > prm.split_above * r.target)) {
     out.push_back(r);
@@ -66,15 +66,16 @@ std::size_t splitInto(const Row& r, const WallSet& walls, const RefinementParams
     }
   }
   std::size_t splits = 1;
+  const std::int64_t next_family = family++;
   for (int c = 0; c < 4; ++c) {
     Row child = r;
     child.x = cx[c];
     child.y = cy[c];
     reconstruct(child, ox[c], oy[c]);
     child.m = 0.25 * r.m;  // exact in binary: four children sum to the parent's mass
-    child.id = c == 0 ? r.id : next_id++;
+    child.id = kChildId + 4 * next_family + c;
     child.child = true;
-    splits += splitInto(child, walls, prm, next_id, out);
+    splits += splitInto(child, walls, prm, family, out);
   }
   return splits;
 }
@@ -256,9 +257,9 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
     throw std::invalid_argument(
         "refineParticles: a target h and a merge flag (and slopes, if any) per fluid row");
   }
-  std::int64_t next_id = 0;
+  std::int64_t next_family = 0;  // above every present one
   for (std::size_t i = 0; i < n; ++i)
-    next_id = std::max(next_id, ps.id[i] + 1);
+    next_family = std::max(next_family, splitFamily(ps.id[i]) + 1);
 
   std::vector<std::size_t> cand;
   for (std::size_t i = 0; i < n; ++i) {
@@ -277,7 +278,7 @@ RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_
       ++st.merges;
       continue;
     }
-    st.splits += splitInto(rowOf(ps, i, target_h[i], slopes), walls, prm, next_id, out);
+    st.splits += splitInto(rowOf(ps, i, target_h[i], slopes), walls, prm, next_family, out);
   }
   for (Row& r : out) {
     const double hn = naturalH(r.m, prm);

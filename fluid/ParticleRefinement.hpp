@@ -99,14 +99,24 @@ struct RefinementStats {
 ///   a cascade from a coarse lattice spreads one parent's target over a cell of its width) and
 ///   the pair's mean for a merged particle.
 ///
-/// New rows take identifiers above every present one; a child keeps its parent's, a merged
-/// particle the smaller of its pair's. The pass is sequential in row order, so it does not
-/// depend on the thread count.
+/// The four children of a split take the identifiers kChildId + 4F + k, k = 0..3, with F a
+/// family number above every present one (splitFamily); a merged particle takes the smaller
+/// of its pair's. The family is what LevelBuffers groups into a parent. The pass is sequential in
+/// row order, so it does not depend on the thread count.
 RefinementStats refineParticles(ParticleSet& ps, std::span<const double> target_h,
                                 std::span<const char> may_merge, const WallSet& walls,
                                 const RefinementParams& params,
                                 std::span<const FieldSlopes> slopes = {},
                                 const TargetAt& child_target = {});
+
+/// Identifiers from kChildId up belong to split children (no layout numbers that high).
+inline constexpr std::int64_t kChildId = std::int64_t{1} << 62;
+
+/// The split that made the row of identifier `id` (the four children of one split share it),
+/// or −1 for a row no split made.
+inline std::int64_t splitFamily(std::int64_t id) {
+  return id >= kChildId ? (id - kChildId) / 4 : -1;
+}
 
 /// How many fluid rows `ps` would hold once passes of refineParticles towards `target`(x, y)
 /// [m], read at each row's place before every pass, had split all they split: in a pass a row

@@ -102,6 +102,12 @@ enum class PressureReference {
   Hydrostatic  ///< P − ρ0 g (y_s − y) below the still-water level y_s (HydrostaticReference)
 };
 
+/// How the equations couple two levels of refinement at a front (`physics.refinement_fronts`).
+enum class RefinementFronts {
+  Direct,  ///< pairs of rows of any two levels: the conservative form (26)
+  Buffers  ///< pairs within a level only, each level completed by buffer rows (Chiron et al. 2018)
+};
+
 /// `[physics]`: optional terms; each one off costs nothing.
 struct PhysicsConfig {
   bool gravity = true;               ///< body force along -y
@@ -114,6 +120,7 @@ struct PhysicsConfig {
   double riemann_eta = 3.0;          ///< its limiter η [-]
   GhostPressureRule ghost_pressure = GhostPressureRule::Copy;      ///< ghost pressure rule
   PressureReference pressure_reference = PressureReference::Auto;  ///< hydrostatic part out
+  RefinementFronts refinement_fronts = RefinementFronts::Direct;   ///< pairs across a front
   bool wall_push_out = true;  ///< put particles that crossed a tank wall or a hull back
   /// The push-out at every evaluation of the rates (true) or at the start of each step only.
   bool wall_push_out_every_stage = true;

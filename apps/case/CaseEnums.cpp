@@ -46,6 +46,11 @@ constexpr std::array<std::pair<PressureReference, std::string_view>, 3> kPressur
     {PressureReference::Hydrostatic, "hydrostatic"},
 }};
 
+constexpr std::array<std::pair<RefinementFronts, std::string_view>, 2> kRefinementFrontsNames{{
+    {RefinementFronts::Direct, "direct"},
+    {RefinementFronts::Buffers, "buffers"},
+}};
+
 constexpr std::array<std::pair<TimeStepRule, std::string_view>, 2> kStepRuleNames{{
     {TimeStepRule::SoundPlusSpeed, "sound_plus_speed"},
     {TimeStepRule::Oger2006, "oger2006"},
@@ -139,6 +144,9 @@ std::string_view toString(GhostPressureRule rule) {
   return nameOf(kGhostPressureNames, rule);
 }
 
+std::string_view toString(RefinementFronts fronts) {
+  return nameOf(kRefinementFrontsNames, fronts);
+}
 std::string_view toString(PressureReference reference) {
   return nameOf(kPressureReferenceNames, reference);
 }
@@ -186,6 +194,9 @@ std::optional<GhostPressureRule> ghostPressureRuleFromString(std::string_view na
   return valueOf<GhostPressureRule>(kGhostPressureNames, name);
 }
 
+std::optional<RefinementFronts> refinementFrontsFromString(std::string_view name) {
+  return valueOf<RefinementFronts>(kRefinementFrontsNames, name);
+}
 std::optional<PressureReference> pressureReferenceFromString(std::string_view name) {
   return valueOf<PressureReference>(kPressureReferenceNames, name);
 }
@@ -231,6 +242,9 @@ std::vector<std::string> tankShapeNames() {
 }
 std::vector<std::string> ghostPressureRuleNames() {
   return namesOf(kGhostPressureNames);
+}
+std::vector<std::string> refinementFrontsNames() {
+  return namesOf(kRefinementFrontsNames);
 }
 std::vector<std::string> pressureReferenceNames() {
   return namesOf(kPressureReferenceNames);

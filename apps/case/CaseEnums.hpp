@@ -23,6 +23,8 @@ std::string_view toString(RefinementZoneKind zone);
 std::string_view toString(TankShape shape);
 /// Case-file name of a ghost pressure rule: "copy" or "hydrostatic".
 std::string_view toString(GhostPressureRule rule);
+/// Case-file name of a refinement-front coupling: "direct" or "buffers".
+std::string_view toString(RefinementFronts fronts);
 /// Case-file name of a pressure reference: "auto", "none" or "hydrostatic".
 std::string_view toString(PressureReference reference);
 /// Case-file name of a time-step rule: "sound_plus_speed" or "oger2006".
@@ -55,6 +57,8 @@ std::optional<RefinementZoneKind> refinementZoneFromString(std::string_view name
 std::optional<TankShape> tankShapeFromString(std::string_view name);
 /// The ghost pressure rule spelled `name`, or nothing.
 std::optional<GhostPressureRule> ghostPressureRuleFromString(std::string_view name);
+/// The refinement-front coupling spelled `name`, or nothing.
+std::optional<RefinementFronts> refinementFrontsFromString(std::string_view name);
 /// The pressure reference spelled `name`, or nothing.
 std::optional<PressureReference> pressureReferenceFromString(std::string_view name);
 /// The time-step rule spelled `name`, or nothing.
@@ -87,6 +91,8 @@ std::vector<std::string> refinementZoneNames();
 std::vector<std::string> tankShapeNames();
 /// Every case-file name of GhostPressureRule, in declaration order.
 std::vector<std::string> ghostPressureRuleNames();
+/// Every case-file name of RefinementFronts, in declaration order.
+std::vector<std::string> refinementFrontsNames();
 /// Every case-file name of PressureReference, in declaration order.
 std::vector<std::string> pressureReferenceNames();
 /// Every case-file name of TimeStepRule, in declaration order.

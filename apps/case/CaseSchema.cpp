@@ -98,6 +98,13 @@ const std::vector<Key<PhysicsConfig>>& physicsKeys() {
              "`hydrostatic` when the case has `[[refinement]]` zones, `none` otherwise. It "
              "keeps water at rest across a split or merge front (docs/refinement.md); a free "
              "surface below y_s (a cavity) would be disturbed by it"),
+      choice("refinement_fronts", &S::refinement_fronts, refinementFrontsFromString,
+             refinementFrontsNames(),
+             "how the equations couple two levels of `[[refinement]]` at a front: `direct`, "
+             "pairs of any two levels in the conservative form (26); `buffers`, pairs within a "
+             "level only, each level completed across the front by buffer rows that stand for "
+             "the coarse rows' children and the fine rows' parents (Chiron et al. 2018; "
+             "docs/refinement.md). Without zones it changes nothing"),
       choice("particle_shifting", &S::particle_shifting, particleShiftingFromString,
              particleShiftingNames(),
              "particle shifting at the start of each step: none (Oger et al. 2006), the δ⁺-SPH "

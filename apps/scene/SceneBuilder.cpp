@@ -96,6 +96,16 @@ fluid::FluidParams fluidParams(const CaseConfig& cfg) {
   prm.hydrostatic_level = hydrostaticLevel(cfg);
   prm.refinement_every = cfg.fluid.refinement_every;
   prm.refinement_growth = cfg.fluid.growth > 1.0 ? cfg.fluid.growth : 1.03;
+  if (cfg.physics.refinement_fronts == RefinementFronts::Buffers && !prm.refinement_zones.empty()) {
+    // The finest zone's lattice: the split levels are h_min·2^k (the loader checks the lattice).
+    double h_min = prm.refinement_zones.front().h_m;
+    for (const fluid::RefinementZone& z : prm.refinement_zones)
+      h_min = std::min(h_min, z.h_m);
+    prm.level_buffers = true;
+    prm.level_buffer.dx_ref = h_min / cfg.fluid.h_over_dx;
+    prm.level_buffer.m_ref =
+        cfg.fluid.rho0_kgm3 * prm.level_buffer.dx_ref * prm.level_buffer.dx_ref;
+  }
   return prm;
 }
 
