@@ -189,14 +189,16 @@ TEST_F(Resume, SigintWritesACheckpointAndResumes) {
 
 /// Adaptive refinement changes the particle count as it goes: a run killed after a checkpoint
 /// and resumed on one thread (the reference runs on two) gives the same bodies.csv and fields.
-TEST(ResumeRefined, SigkillThenResumeWithSplitsAndMergesGivesTheUninterruptedResults) {
-  auto args = [](const std::string& out) {
-    return runCaseArgs("/tests/data/refined_wedge.toml", out, {});
+/// Kills the refined wedge (with the extra `sets`) at its first checkpoint, resumes it on one
+/// thread, and compares it with the uninterrupted two-thread run.
+void expectRefinedResumeIdentical(const std::string& tag, const std::vector<std::string>& sets) {
+  auto args = [&sets](const std::string& out) {
+    return runCaseArgs("/tests/data/refined_wedge.toml", out, sets);
   };
-  const std::string reference = tmpDir("refined_reference");
+  const std::string reference = tmpDir(tag + "_reference");
   ASSERT_EQ(runToEnd(args(reference)), 0);
   EXPECT_NE(readText(reference + "/run.json").find("\"refinement_splits\""), std::string::npos);
-  const std::string out = tmpDir("refined_killed");
+  const std::string out = tmpDir(tag + "_killed");
   const pid_t child = spawn(args(out));
   ASSERT_TRUE(waitForFile(out + "/checkpoint.h5", child));
   kill(child, SIGKILL);
@@ -207,6 +209,15 @@ TEST(ResumeRefined, SigkillThenResumeWithSplitsAndMergesGivesTheUninterruptedRes
   EXPECT_EQ(readText(out + "/bodies.csv"), readText(reference + "/bodies.csv"));
   expectSameFields(reference, out);
   expectSameCounts(reference, out);
+}
+
+TEST(ResumeRefined, SigkillThenResumeWithSplitsAndMergesGivesTheUninterruptedResults) {
+  expectRefinedResumeIdentical("refined", {});
+}
+
+/// The level buffers are rebuilt from the checkpoint's state, so the resumed run is the same.
+TEST(ResumeRefined, SigkillThenResumeWithLevelBuffersGivesTheUninterruptedResults) {
+  expectRefinedResumeIdentical("buffered", {"physics.refinement_fronts=buffers"});
 }
 
 TEST(ResumeErrors, ResumeWithoutACheckpointIsABadInput) {

@@ -39,8 +39,9 @@ struct BasinRun {
   double worst_pass_momentum = 0.0;  // |ΔP| / Σ m|v| over a pass
 };
 
-/// The basin to t_end: a disc of h/2 and radius 0.1 m at mid-depth, from x = 0.4 m at 2 m/s.
-BasinRun runBasin(double t_end) {
+/// The basin to t_end: a disc of h/2 and radius 0.1 m at mid-depth, from x = 0.4 m at 2 m/s;
+/// with `buffers`, the pairs kept within a level (LevelBuffers).
+BasinRun runBasin(double t_end, bool buffers = false) {
   FluidParams prm = restingTankParams(kWidth, kDepth, kDx);
   RefinementZone zone;
   zone.h_m = 0.5 * kH;
@@ -51,6 +52,8 @@ BasinRun runBasin(double t_end) {
   prm.refinement_zones = {zone};
   prm.refinement_every = 5;
   prm.hydrostatic_level = kDepth;
+  prm.level_buffers = buffers;
+  prm.level_buffer = {1000.0 * 0.25 * kDx * kDx, 0.5 * kDx};  // the zone's lattice, Δx/2
   FluidSolver solver(prm, restingTankParticles(prm, kWidth, kDepth, kDx),
                      WallSet::rectangularTank(kWidth, 1.0));
   BasinRun r;
@@ -136,6 +139,29 @@ TEST(RefinementBasin, SweepingZoneSplitsAndMergesKeepingMassAndMomentum) {
   // 1.8 % (the surface rows' pressure, whose relative error is largest, is left out).
   EXPECT_LT(vmax / std::sqrt(kG * kDepth), 0.01);
   EXPECT_LT(worst, 0.02);
+}
+
+/// With the pairs kept within a level the water is held less well at rest: the buffer pairs act
+/// one way, and at the merge fronts behind the disc the parents of half-merged families are
+/// lighter than the cells they stand for. Over half the sweep (0.5 s, a metre) the passes keep
+/// mass and momentum as above, and the water stays near rest: measured 0.72 % of √(gH) and 3.4 %
+/// worst pressure error (0.99 % and 6.6 % after the whole second). The bounds, 2 % and 10 %,
+/// catch a coupling that leaves rest (counting merged pairs on their members' level gave 30 % and
+/// 370 % after 1 s).
+TEST(RefinementBasin, SweepingZoneWithLevelBuffersStaysNearRest) {
+  const BasinRun r = runBasin(0.5, true);
+  const RestErrors e = restErrors(r.end);
+  std::printf(
+      "buffers: splits %zu, merges %zu; vmax/sqrt(gH) %.4f, worst pressure error %.3f at "
+      "(%.3f, %.3f) m, rms %.4f\n",
+      r.counters.splits, r.counters.merges, e.vmax / std::sqrt(kG * kDepth), e.worst, e.x, e.y,
+      e.rms);
+  EXPECT_GT(r.counters.splits, 500u);
+  EXPECT_GT(r.counters.merges, 500u);
+  EXPECT_LT(r.worst_pass_mass, 1e-13);  // the passes are the same operations
+  EXPECT_LT(r.worst_pass_momentum, 1e-12);
+  EXPECT_LT(e.vmax / std::sqrt(kG * kDepth), 0.02);
+  EXPECT_LT(e.worst, 0.10);
 }
 
 TEST(RefinementBasin, BitIdenticalOnOneAndTwoThreads) {

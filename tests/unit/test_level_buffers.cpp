@@ -16,7 +16,7 @@ using namespace slamsph::fluid;
 
 namespace {
 
-constexpr double kDx = 0.01;    // fine spacing [m]
+constexpr double kDx = 0.01;  // fine spacing [m]
 constexpr double kRho0 = 1000.0;
 constexpr double kWidth = 0.4;  // each half of the block [m]
 
@@ -32,8 +32,8 @@ ParticleSet twoLattices() {
     const int ny = static_cast<int>(std::lround(2.0 * kWidth / dx));
     for (int i = 0; i < nx; ++i) {
       for (int j = 0; j < ny; ++j) {
-        ps.addFluid(x0 + (i + 0.5) * dx, (j + 0.5) * dx, 0.0, 0.0, rho, 1.23 * dx,
-                    kRho0 * dx * dx, id++);
+        ps.addFluid(x0 + (i + 0.5) * dx, (j + 0.5) * dx, 0.0, 0.0, rho, 1.23 * dx, kRho0 * dx * dx,
+                    id++);
       }
     }
   }
@@ -75,8 +75,8 @@ std::pair<double, int> worstFrontPush(bool buffers) {
 TEST(LevelBuffers, UniformPressureAcrossAFrontPushesNothing) {
   const auto [direct, n_direct] = worstFrontPush(false);
   const auto [buffered, n_buffered] = worstFrontPush(true);
-  std::printf("worst push in P/(rho h) over %d rows: direct %.4f, buffers %.3g\n", n_direct,
-              direct, buffered);
+  std::printf("worst push in P/(rho h) over %d rows: direct %.4f, buffers %.3g\n", n_direct, direct,
+              buffered);
   ASSERT_GT(n_direct, 500);  // the front's rows are among them
   EXPECT_EQ(n_direct, n_buffered);
   // The pair form across a factor-2 front: about 0.3·P/(ρh) at the first fine row.
