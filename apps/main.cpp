@@ -224,7 +224,7 @@ int check(const CommandLine& cl) {
   slamsph::app::Simulation sim(cfg);
   const double dt = sim.firstTimeStep();
   std::printf("\n# check: %zu fluid particles, %zu ghosts\n", sim.fluid().particles().fluidCount(),
-              sim.fluid().particles().ghostCount());
+              sim.fluid().ghosts().ghosts().size());
   if (const auto refined = slamsph::app::refinedCount(cfg, sim.fluid()))
     std::fputs(slamsph::app::describeRefinedCount(*refined, cost).c_str(), stdout);
   std::printf("# check: first time step %.6g s (the fluid at rest)\n", dt);

@@ -9,15 +9,15 @@
 namespace slamsph::fluid {
 
 /// Particle data as structure of arrays. Rows [0, fluidCount()) are fluid particles, rows
-/// [fluidCount(), size()) are ghosts refreshed from their sources every stage, so that one
-/// pair loop serves fluid-fluid and fluid-ghost interactions alike.
+/// [fluidCount(), size()) are ghosts (and, with LevelBuffers, buffer rows after them) refreshed
+/// from their sources every stage, so that one pair loop serves every interaction alike.
 class ParticleSet {
  public:
   /// Number of fluid particles.
   std::size_t fluidCount() const { return n_fluid_; }
   /// Number of rows, fluid and ghosts.
   std::size_t size() const { return x.size(); }
-  /// Number of ghost rows.
+  /// Number of rows after the fluid: ghosts, and buffer rows where there are any.
   std::size_t ghostCount() const { return size() - n_fluid_; }
 
   /// Appends one fluid particle (only while there are no ghosts).

@@ -50,7 +50,7 @@ void ReportOutput::fill(RunContext& c, double wall) {
   fig.wall_s = wall;
   fig.particles_now = static_cast<std::int64_t>(f.particles().fluidCount());
   fig.particles_removed = static_cast<std::int64_t>(n.removed);
-  fig.ghosts = static_cast<std::int64_t>(f.particles().ghostCount());
+  fig.ghosts = static_cast<std::int64_t>(f.ghosts().ghosts().size());  // not the buffer rows
   fig.particle_steps_per_s = wall > 0.0 ? c.clk.particle_steps / wall : 0.0;
   const double segment = wall - wall_before_s_;  // the rates cover this process only
   fig.pair_interactions_per_s =
